@@ -498,18 +498,56 @@ impl Dbm {
         if self.is_empty() {
             return vec![Constraint::new(0, 0, Bound::LT_ZERO)];
         }
-        let graph = MinimalGraph::new(self);
-        let mut constraints = Vec::new();
-        for class in &graph.classes {
-            if class.len() > 1 {
-                for (position, &from) in class.iter().enumerate() {
-                    let to = class[(position + 1) % class.len()];
-                    constraints.push(self.constraint_at(from, to));
+        // The same constraints as `MinimalGraph`, without building it: this runs in every
+        // subtraction.
+        let n = self.dim;
+        let mut representative = vec![usize::MAX; n];
+        for i in 0..n {
+            if representative[i] != usize::MAX {
+                continue;
+            }
+            representative[i] = i;
+            for (j, slot) in representative.iter_mut().enumerate().skip(i + 1) {
+                if *slot == usize::MAX && add_raw(self.raw_at(i, j), self.raw_at(j, i)) == LE_ZERO {
+                    *slot = i;
                 }
             }
         }
-        constraints.extend(graph.edges.iter().map(|&(i, j)| self.constraint_at(i, j)));
-        constraints.retain(|c| !(c.left == 0 && c.bound.raw() == LE_ZERO));
+        let mut constraints = Vec::new();
+        let mut push = |i: usize, j: usize| {
+            let raw = self.raw_at(i, j);
+            if !(i == 0 && raw == LE_ZERO) {
+                constraints.push(self.constraint_at(i, j));
+            }
+        };
+        for i in (0..n).filter(|&i| representative[i] == i) {
+            let mut previous = i;
+            for j in (i + 1..n).filter(|&j| representative[j] == i) {
+                push(previous, j);
+                previous = j;
+            }
+            if previous != i {
+                push(previous, i);
+            }
+        }
+        let is_representative = |k: usize| representative[k] == k;
+        for i in (0..n).filter(|&i| is_representative(i)) {
+            for j in (0..n).filter(|&j| is_representative(j)) {
+                let direct = self.raw_at(i, j);
+                if i == j || direct == INFINITY {
+                    continue;
+                }
+                let redundant = (0..n).any(|k| {
+                    is_representative(k)
+                        && k != i
+                        && k != j
+                        && add_raw(self.raw_at(i, k), self.raw_at(k, j)) <= direct
+                });
+                if !redundant {
+                    push(i, j);
+                }
+            }
+        }
         constraints
     }
 

@@ -262,6 +262,9 @@ impl Federation {
     /// Merges pairs of DBMs whose union is convex (the union equals their hull), until no pair
     /// merges. The set does not change; the number of DBMs never grows.
     pub fn reduce(&mut self) {
+        if self.dbms.len() < 2 {
+            return;
+        }
         // Minimal constraints of each DBM, kept in step with `self.dbms`.
         let mut constraints: Vec<Vec<Constraint>> =
             self.dbms.iter().map(Dbm::minimal_constraints).collect();
