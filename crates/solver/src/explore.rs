@@ -11,6 +11,7 @@ use pursue_tga::{
 use pursue_zones::{Bound, Constraint, Dbm, Federation, Strictness};
 
 use crate::SolveError;
+use crate::extrapolation::{ClockBounds, INACTIVE};
 
 /// Index into [`Product::discrete_states`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -58,8 +59,10 @@ pub(crate) struct Product<'n> {
     invariants: Vec<Vec<Vec<Constraint>>>,
     /// Per template, per edge: the clock guard as DBM constraints.
     guards: Vec<Vec<Vec<Constraint>>>,
-    pub(crate) max_constants: Vec<i32>,
+    bounds: ClockBounds,
     pub(crate) discrete_states: Vec<DiscreteState>,
+    /// Per discrete state: the extrapolation bound of every clock (see [`ClockBounds::of`]).
+    local_bounds: Vec<Box<[i32]>>,
     discrete_index: HashMap<DiscreteState, DiscreteId>,
     pub(crate) moves: Vec<Move>,
     move_index: HashMap<Move, MoveId>,
@@ -93,7 +96,7 @@ pub(crate) fn dbm_constraints(
 }
 
 impl<'n> Product<'n> {
-    pub(crate) fn new(network: &'n Network, max_constants: Vec<i32>) -> Result<Self, SolveError> {
+    pub(crate) fn new(network: &'n Network, bounds: ClockBounds) -> Result<Self, SolveError> {
         if let Err(errors) = network.validate() {
             let text: Vec<String> = errors.iter().map(ToString::to_string).collect();
             return Err(SolveError::Invalid(text.join("; ")));
@@ -135,8 +138,9 @@ impl<'n> Product<'n> {
             dim: clock_count + 1,
             invariants,
             guards,
-            max_constants,
+            bounds,
             discrete_states: Vec::new(),
+            local_bounds: Vec::new(),
             discrete_index: HashMap::new(),
             moves: Vec::new(),
             move_index: HashMap::new(),
@@ -148,6 +152,7 @@ impl<'n> Product<'n> {
             return id;
         }
         let id = DiscreteId(self.discrete_states.len() as u32);
+        self.local_bounds.push(self.bounds.of(&state.locations));
         self.discrete_states.push(state.clone());
         self.discrete_index.insert(state, id);
         id
@@ -192,16 +197,24 @@ impl<'n> Product<'n> {
         lock
     }
 
-    /// The zone of a state entered with `entry`: delay-closed within the invariant,
-    /// extrapolated.
+    /// The zone of a state entered with `entry`: inactive clocks freed, delay-closed within
+    /// the invariant, extrapolated with the state's bounds.
     pub(crate) fn close_under_delay(&self, state: DiscreteId, mut zone: Dbm) -> Dbm {
         let invariant = self.invariant(state);
         if !zone.constrain_all(invariant.iter().copied()) {
             return zone;
         }
+        let bounds = &self.local_bounds[state.0 as usize];
+        let mut max = Vec::with_capacity(bounds.len());
+        for (clock, &bound) in bounds.iter().enumerate() {
+            if bound == INACTIVE {
+                zone.free(clock);
+            }
+            max.push(bound.max(0));
+        }
         zone.up();
         zone.constrain_all(invariant.iter().copied());
-        zone.extrapolate_max_bounds(&self.max_constants);
+        zone.extrapolate_max_bounds(&max);
         zone.constrain_all(invariant.iter().copied());
         zone
     }

@@ -30,9 +30,11 @@ use pursue_tga::Network;
 use pursue_zones::{Bound, Dbm, Federation};
 
 use crate::budget::{Budget, Progress};
+use crate::counterexample;
 use crate::explore::{DiscreteId, Product, Transition};
+use crate::extrapolation::ClockBounds;
 use crate::strategy::{self, RawRule};
-use crate::{Query, Solution, SolveError, SolveOptions, Statistics, Verdict, extrapolation};
+use crate::{Query, Solution, SolveError, SolveOptions, Statistics, Verdict};
 
 pub(crate) type StateId = usize;
 
@@ -47,7 +49,7 @@ pub(crate) struct State {
     pub(crate) zone: Dbm,
     /// `(index into the discrete state's transitions, target)`; `None` until expanded.
     pub(crate) successors: Option<Vec<(usize, StateId)>>,
-    predecessors: Vec<StateId>,
+    pub(crate) predecessors: Vec<StateId>,
     /// `W` for reachability, `L` for safety.
     pub(crate) decided: Federation,
     /// Reachability: `Z ∩ goal`. Safety: empty.
@@ -55,9 +57,48 @@ pub(crate) struct State {
     /// Reachability: `Z ∩ ¬safe ∩ ¬goal`. Safety: `Z ∩ ¬safe`.
     pub(crate) bad: Federation,
     pub(crate) lock: Federation,
+    /// Safety: the losing set in the order it was found, each part with the evaluation that
+    /// added it (0: unsafe from the start), so that a spoiling play can always move to an older
+    /// part (see `counterexample`). Reachability: empty.
+    pub(crate) layers: Vec<(usize, Federation)>,
+    /// `zone \ decided`, kept in step with `decided`.
+    pub(crate) undecided: Federation,
+    /// What does not change once the successors are known, computed at the first evaluation.
+    fixed: Option<Fixed>,
     /// Decided entirely when created: never expanded.
     terminal: bool,
     queued: bool,
+}
+
+/// The parts of an evaluation that depend only on a state's zone and its successors' zones.
+struct Fixed {
+    /// Where some controllable move can be taken: `⋃_c Pre_c(T)`.
+    controllable_enabled: Federation,
+    /// Safety: the time-locks where the controller is stuck (no controllable move), or every
+    /// time-lock when they count as safe. Reachability: unused (empty).
+    stuck: Federation,
+}
+
+impl State {
+    /// Stands in for a state while it is rebuilt.
+    fn placeholder() -> State {
+        let nothing = Federation::empty(1);
+        State {
+            discrete: DiscreteId(0),
+            zone: Dbm::empty(1),
+            successors: None,
+            predecessors: Vec::new(),
+            decided: nothing.clone(),
+            goal: nothing.clone(),
+            bad: nothing.clone(),
+            lock: nothing.clone(),
+            layers: Vec::new(),
+            undecided: nothing,
+            fixed: None,
+            terminal: true,
+            queued: false,
+        }
+    }
 }
 
 pub(crate) struct Game<'n> {
@@ -75,7 +116,9 @@ pub(crate) struct Game<'n> {
     evaluate_queue: VecDeque<StateId>,
     pub(crate) rules: Vec<RawRule>,
     evaluations: usize,
-    memory_bytes: u64,
+    /// Unexpanded states whose zone grew into a larger one.
+    enlarged: usize,
+    pub(crate) memory_bytes: u64,
     peak_memory_bytes: u64,
     /// See [`SolveOptions::time_locks_are_safe`].
     time_locks_are_safe: bool,
@@ -98,11 +141,11 @@ pub(crate) fn solve(
             "a diagonal clock constraint in the query".to_string(),
         ));
     }
-    let max_constants = extrapolation::max_constants(network, query);
-    if max_constants.iter().any(|&m| m > Bound::MAX_CONSTANT) {
+    let bounds = ClockBounds::new(network, query);
+    if bounds.largest() > Bound::MAX_CONSTANT {
         return Err(SolveError::Unsupported("a clock constant is too large".to_string()));
     }
-    let product = Product::new(network, max_constants)?;
+    let product = Product::new(network, bounds)?;
     let kind = if query.goal.is_some() { Kind::Reachability } else { Kind::Safety };
     let mut game = Game {
         kind,
@@ -117,6 +160,7 @@ pub(crate) fn solve(
         evaluate_queue: VecDeque::new(),
         rules: Vec::new(),
         evaluations: 0,
+        enlarged: 0,
         memory_bytes: 0,
         peak_memory_bytes: 0,
         time_locks_are_safe: options.time_locks_are_safe,
@@ -167,25 +211,37 @@ pub(crate) fn solve(
         progress(game.progress(&budget));
     }
     let initial_decided = game.states[initial].decided.contains_scaled(&origin, 1);
-    let verdict = match (outcome, kind, initial_decided) {
+    let mut verdict = match (outcome, kind, initial_decided) {
         (_, Kind::Reachability, true) => Verdict::Feasible,
         (_, Kind::Safety, true) => Verdict::Unfeasible,
         (Some(reason), _, false) => Verdict::Unknown(reason),
         (None, Kind::Reachability, false) => Verdict::Unfeasible,
         (None, Kind::Safety, false) => Verdict::Feasible,
     };
+    // The budget covers the extraction too: a strategy not extracted in time is no answer.
     let strategy = match verdict {
-        Verdict::Feasible => Some(strategy::extract(&game)),
+        Verdict::Feasible => match strategy::extract(&game, &budget) {
+            Ok(strategy) => Some(strategy),
+            Err(reason) => {
+                verdict = Verdict::Unknown(reason);
+                None
+            }
+        },
+        _ => None,
+    };
+    let counterexample = match verdict {
+        Verdict::Unfeasible => counterexample::extract(&game, query, initial),
         _ => None,
     };
     let statistics = Statistics {
         explored_states: game.states.len(),
         discrete_states: game.product.discrete_states.len(),
         evaluations: game.evaluations,
+        enlarged_states: game.enlarged,
         elapsed: budget.elapsed(),
         peak_memory_bytes: game.peak_memory_bytes,
     };
-    Ok(Solution { verdict, statistics, strategy })
+    Ok(Solution { verdict, statistics, strategy, counterexample })
 }
 
 fn federation_bytes(federation: &Federation) -> u64 {
@@ -228,14 +284,72 @@ impl Game<'_> {
         if let Some(&id) = self.index.get(&(discrete, zone.clone())) {
             return Ok(id);
         }
-        // A move into a zone that an existing state of the same discrete state includes goes to
-        // that state. Sound and complete: winning (and losing) sets are sets of concrete states,
-        // and every concrete successor still lies in some successor state (docs/solver.md).
-        if let Some(siblings) = self.by_discrete.get(&discrete)
-            && let Some(&id) = siblings.iter().find(|&&s| zone.is_subset_of(&self.states[s].zone))
-        {
-            return Ok(id);
+        if let Some(siblings) = self.by_discrete.get(&discrete) {
+            // A move into a zone that an existing state of the same discrete state includes goes
+            // to that state. Sound and complete: winning (and losing) sets are sets of concrete
+            // states, and every concrete successor still lies in some successor state
+            // (docs/solver.md).
+            if let Some(&id) = siblings.iter().find(|&&s| zone.is_subset_of(&self.states[s].zone)) {
+                return Ok(id);
+            }
+            // A state not expanded yet whose zone the new one includes grows into it: nothing has
+            // been derived from its zone but the sets its predecessors read, which only grow.
+            if let Some(&id) = siblings.iter().find(|&&s| {
+                let sibling = &self.states[s];
+                sibling.successors.is_none() && sibling.zone.is_subset_of(&zone)
+            }) {
+                self.enlarge(id, zone)?;
+                return Ok(id);
+            }
         }
+        let state = self.fresh(discrete, zone.clone())?;
+        let id = self.states.len();
+        let terminal = state.terminal;
+        self.account(self.state_bytes(&state), 0);
+        self.states.push(state);
+        self.index.insert((discrete, zone), id);
+        self.by_discrete.entry(discrete).or_default().push(id);
+        if !terminal {
+            self.expand_queue.push_back(id);
+        }
+        Ok(id)
+    }
+
+    /// Replaces the zone of an unexpanded state by a larger one.
+    fn enlarge(&mut self, id: StateId, zone: Dbm) -> Result<(), SolveError> {
+        let discrete = self.states[id].discrete;
+        let mut grown = self.fresh(discrete, zone.clone())?;
+        let mut old = std::mem::replace(&mut self.states[id], State::placeholder());
+        grown.predecessors = std::mem::take(&mut old.predecessors);
+        let (was_terminal, terminal) = (old.terminal, grown.terminal);
+        self.account(self.state_bytes(&grown), self.state_bytes(&old));
+        self.index.remove(&(discrete, old.zone));
+        self.index.insert((discrete, zone), id);
+        let predecessors = grown.predecessors.clone();
+        self.states[id] = grown;
+        if was_terminal && !terminal {
+            self.expand_queue.push_back(id);
+        }
+        for predecessor in predecessors {
+            self.enqueue_evaluation(predecessor);
+        }
+        self.enlarged += 1;
+        Ok(())
+    }
+
+    fn state_bytes(&self, state: &State) -> u64 {
+        let dim = self.product.dim as u64;
+        dim * dim * 4 * 2
+            + federation_bytes(&state.decided)
+            + federation_bytes(&state.goal)
+            + federation_bytes(&state.bad)
+            + federation_bytes(&state.lock)
+            + federation_bytes(&state.undecided)
+            + 160
+    }
+
+    /// A new, unexpanded state and the sets derived from its zone.
+    fn fresh(&mut self, discrete: DiscreteId, zone: Dbm) -> Result<State, SolveError> {
         let (goal_everywhere, unsafe_everywhere) = self.conditions(discrete)?;
         let mut goal = goal_everywhere;
         goal.intersect_dbm(&zone);
@@ -254,33 +368,27 @@ impl Game<'_> {
             }
         };
         let lock = self.product.time_lock(discrete, &zone);
-        let id = self.states.len();
-        let dim = self.product.dim as u64;
-        let bytes = dim * dim * 4 * 2
-            + federation_bytes(&decided)
-            + federation_bytes(&goal)
-            + federation_bytes(&bad)
-            + federation_bytes(&lock)
-            + 160;
-        self.states.push(State {
+        let layers = match self.kind {
+            Kind::Safety if !decided.is_empty() => vec![(0, decided.clone())],
+            _ => Vec::new(),
+        };
+        let mut undecided = Federation::from(zone.clone());
+        undecided.subtract(&decided);
+        Ok(State {
             discrete,
-            zone: zone.clone(),
+            zone,
             successors: None,
             predecessors: Vec::new(),
             decided,
             goal,
             bad,
             lock,
+            layers,
+            undecided,
+            fixed: None,
             terminal,
             queued: false,
-        });
-        self.index.insert((discrete, zone), id);
-        self.by_discrete.entry(discrete).or_default().push(id);
-        self.account(bytes, 0);
-        if !terminal {
-            self.expand_queue.push_back(id);
-        }
-        Ok(id)
+        })
     }
 
     fn expand(&mut self, id: StateId) -> Result<(), SolveError> {
@@ -345,86 +453,125 @@ impl Game<'_> {
         Ok(())
     }
 
+    /// Computes [`Fixed`] of a state once.
+    fn fix(&mut self, id: StateId) {
+        if self.states[id].fixed.is_some() {
+            return;
+        }
+        let dim = self.product.dim;
+        let state = &self.states[id];
+        let transitions = &self.transitions[&state.discrete];
+        let mut controllable_enabled = Federation::empty(dim);
+        for &(index, target) in state.successors.iter().flatten() {
+            let transition = &transitions[index];
+            if transition.controllable {
+                let whole = Federation::from(self.states[target].zone.clone());
+                controllable_enabled.union(&self.product.predecessor(
+                    &state.zone,
+                    transition,
+                    &whole,
+                ));
+            }
+        }
+        let stuck = match self.kind {
+            Kind::Reachability => Federation::empty(dim),
+            Kind::Safety => {
+                let mut stuck = state.lock.clone();
+                if !self.time_locks_are_safe {
+                    stuck.subtract(&controllable_enabled);
+                }
+                stuck
+            }
+        };
+        let bytes = federation_bytes(&controllable_enabled) + federation_bytes(&stuck);
+        self.states[id].fixed = Some(Fixed { controllable_enabled, stuck });
+        self.account(bytes, 0);
+    }
+
+    /// Replaces a state's decided set by `decided`, which includes it: winning (and losing)
+    /// sets only grow, since the targets' sets do.
+    fn grow(&mut self, id: StateId, mut decided: Federation) {
+        decided.reduce();
+        let state = &mut self.states[id];
+        let mut undecided = Federation::from(state.zone.clone());
+        undecided.subtract(&decided);
+        let before = federation_bytes(&state.decided) + federation_bytes(&state.undecided);
+        let after = federation_bytes(&decided) + federation_bytes(&undecided);
+        state.decided = decided;
+        state.undecided = undecided;
+        self.account(after, before);
+    }
+
     fn evaluate_reachability(&mut self, id: StateId) -> bool {
+        self.fix(id);
         let dim = self.product.dim;
         let state = &self.states[id];
         let zone = &state.zone;
         let transitions = &self.transitions[&state.discrete];
+        let Some(fixed) = &state.fixed else { return false };
         let mut good = state.decided.clone();
         let mut bad = state.bad.clone();
-        let mut controllable_enabled = Federation::empty(dim);
         let mut environment_into_winning = Federation::empty(dim);
         let mut takes = Vec::new();
         for &(index, target) in state.successors.iter().flatten() {
             let transition = &transitions[index];
             let target = &self.states[target];
-            let into_winning = self.product.predecessor(zone, transition, &target.decided);
             if transition.controllable {
+                if target.decided.is_empty() {
+                    continue;
+                }
+                let into_winning = self.product.predecessor(zone, transition, &target.decided);
                 good.union(&into_winning);
-                let whole = Federation::from(target.zone.clone());
-                controllable_enabled.union(&self.product.predecessor(zone, transition, &whole));
                 takes.push((transition.id, into_winning));
             } else {
-                let mut escape = Federation::from(target.zone.clone());
-                escape.subtract(&target.decided);
-                bad.union(&self.product.predecessor(zone, transition, &escape));
-                environment_into_winning.union(&into_winning);
+                if !target.undecided.is_empty() {
+                    bad.union(&self.product.predecessor(zone, transition, &target.undecided));
+                }
+                if !target.decided.is_empty() {
+                    let into_winning = self.product.predecessor(zone, transition, &target.decided);
+                    environment_into_winning.union(&into_winning);
+                }
             }
         }
-        let mut forced = state.lock.clone();
-        forced.subtract(&controllable_enabled);
-        forced.intersect(&environment_into_winning);
-        good.union(&forced);
+        if !environment_into_winning.is_empty() {
+            let mut forced = state.lock.clone();
+            forced.subtract(&fixed.controllable_enabled);
+            forced.intersect(&environment_into_winning);
+            good.union(&forced);
+        }
         bad.subtract(&state.goal);
-        good.reduce();
-        bad.reduce();
         let mut winning = good.predt_restricted(&bad, zone);
-        winning.union(&state.goal);
-        if winning.is_subset_of(&state.decided) {
+        if !winning.intersects(&state.undecided) {
             return false;
         }
         let mut new_part = winning.clone();
         new_part.subtract(&state.decided);
+        winning.union(&state.decided);
         let discrete = state.discrete;
-        let before = federation_bytes(&state.decided);
-        let mut decided = state.decided.clone();
-        decided.union(&winning);
-        decided.reduce();
-        let after = federation_bytes(&decided);
-        self.states[id].decided = decided;
-        self.account(after, before);
+        self.grow(id, winning);
         strategy::record_reachability(&mut self.rules, id, discrete, new_part, takes);
         true
     }
 
     fn evaluate_safety(&mut self, id: StateId) -> bool {
-        let dim = self.product.dim;
+        self.fix(id);
         let state = &self.states[id];
         let zone = &state.zone;
         let transitions = &self.transitions[&state.discrete];
-        let mut good = Federation::empty(dim);
+        let Some(fixed) = &state.fixed else { return false };
+        let mut good = fixed.stuck.clone();
         let mut bad = state.bad.clone();
-        let mut controllable_enabled = Federation::empty(dim);
         for &(index, target) in state.successors.iter().flatten() {
             let transition = &transitions[index];
             let target = &self.states[target];
             if transition.controllable {
-                let mut safe_part = Federation::from(target.zone.clone());
-                safe_part.subtract(&target.decided);
-                good.union(&self.product.predecessor(zone, transition, &safe_part));
-                let whole = Federation::from(target.zone.clone());
-                controllable_enabled.union(&self.product.predecessor(zone, transition, &whole));
-            } else {
+                if !target.undecided.is_empty() {
+                    good.union(&self.product.predecessor(zone, transition, &target.undecided));
+                }
+            } else if !target.decided.is_empty() {
                 bad.union(&self.product.predecessor(zone, transition, &target.decided));
             }
         }
-        let mut stuck = state.lock.clone();
-        if !self.time_locks_are_safe {
-            stuck.subtract(&controllable_enabled);
-        }
-        good.union(&stuck);
-        good.reduce();
-        bad.reduce();
         let mut controller_wins = good.predt_restricted(&bad, zone);
         if !self.product.invariant_is_bounded(state.discrete) {
             // Time can pass forever: waiting wins where it never meets a bad point.
@@ -434,18 +581,19 @@ impl Game<'_> {
             forever.subtract(&doomed);
             controller_wins.union(&forever);
         }
+        controller_wins.reduce();
         let mut losing = Federation::from(zone.clone());
         losing.subtract(&controller_wins);
-        if losing.is_subset_of(&state.decided) {
+        if !losing.intersects(&state.undecided) {
             return false;
         }
-        let before = federation_bytes(&state.decided);
-        let mut decided = state.decided.clone();
-        decided.union(&losing);
-        decided.reduce();
-        let after = federation_bytes(&decided);
-        self.states[id].decided = decided;
-        self.account(after, before);
+        let mut new_part = losing.clone();
+        new_part.subtract(&state.decided);
+        losing.union(&state.decided);
+        self.account(federation_bytes(&new_part), 0);
+        let rank = self.evaluations;
+        self.states[id].layers.push((rank, new_part));
+        self.grow(id, losing);
         true
     }
 

@@ -13,6 +13,7 @@
 
 mod budget;
 mod condition;
+mod counterexample;
 mod explore;
 mod extrapolation;
 mod game;
@@ -26,6 +27,7 @@ use std::time::Duration;
 
 pub use budget::{CancellationToken, Progress};
 pub use condition::Condition;
+pub use counterexample::{Counterexample, PlayEnd, PlayStep};
 pub use explore::{DiscreteState, Move};
 pub use strategy::{Action, Rule, Strategy, StrategyKind, StrategyState};
 
@@ -139,6 +141,8 @@ pub struct Statistics {
     pub discrete_states: usize,
     /// Re-evaluations of a state's winning (or losing) set.
     pub evaluations: usize,
+    /// States that grew, before their expansion, into a larger zone that reached them.
+    pub enlarged_states: usize,
     pub elapsed: Duration,
     /// The largest estimate of the solver's data, in bytes.
     pub peak_memory_bytes: u64,
@@ -151,6 +155,9 @@ pub struct Solution {
     pub statistics: Statistics,
     /// The controller's strategy when the verdict is [`Verdict::Feasible`].
     pub strategy: Option<Strategy>,
+    /// A play of the environment's spoiling strategy when the verdict is
+    /// [`Verdict::Unfeasible`].
+    pub counterexample: Option<Counterexample>,
 }
 
 /// Why a network cannot be solved. Every one is caused by the input, none by the solver.

@@ -15,12 +15,13 @@
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
+use std::fmt;
 
 use pursue_tga::{
     ClockConstraint, EdgeId, LocationId, Network, Relation, Synchronisation, TemplateId,
 };
 
-use crate::{Condition, Query};
+use crate::{Condition, Counterexample, PlayEnd, Query};
 
 /// An exact rational `numerator / denominator`, denominator positive, in lowest terms.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -46,6 +47,15 @@ impl Rational {
 
     pub fn integer(value: i64) -> Rational {
         Rational { numerator: i128::from(value), denominator: 1 }
+    }
+
+    pub fn numerator(self) -> i128 {
+        self.numerator
+    }
+
+    /// Always positive.
+    pub fn denominator(self) -> i128 {
+        self.denominator
     }
 
     pub fn new(numerator: i128, denominator: i128) -> Result<Rational, Overflow> {
@@ -77,7 +87,7 @@ impl Rational {
     }
 
     /// The simplest rational strictly between `self` and `upper` (`self < upper`).
-    fn between(self, upper: Rational) -> Result<Rational, Overflow> {
+    pub(crate) fn between(self, upper: Rational) -> Result<Rational, Overflow> {
         for denominator in 1..=64_i128 {
             let scaled = self.numerator.checked_mul(denominator).ok_or(Overflow)?;
             let numerator = scaled.div_euclid(self.denominator) + 1;
@@ -88,6 +98,16 @@ impl Rational {
         }
         let sum = self.checked_add(upper)?;
         Rational::new(sum.numerator, sum.denominator.checked_mul(2).ok_or(Overflow)?)
+    }
+}
+
+/// `3`, `-1/2`.
+impl fmt::Display for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.denominator {
+            1 => write!(f, "{}", self.numerator),
+            denominator => write!(f, "{}/{denominator}", self.numerator),
+        }
     }
 }
 
@@ -232,20 +252,20 @@ impl LoadedStrategy {
     }
 }
 
-#[derive(Clone, Debug)]
-struct Concrete {
-    locations: Vec<LocationId>,
-    values: Vec<i32>,
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Concrete {
+    pub(crate) locations: Vec<LocationId>,
+    pub(crate) values: Vec<i32>,
     /// Index 0 is the reference clock, always 0.
-    clocks: Vec<Rational>,
+    pub(crate) clocks: Vec<Rational>,
 }
 
 /// A move of the network at a concrete state.
 #[derive(Clone, Debug)]
-struct Step {
-    edges: Vec<(TemplateId, EdgeId)>,
-    controllable: bool,
-    target: Concrete,
+pub(crate) struct Step {
+    pub(crate) edges: Vec<(TemplateId, EdgeId)>,
+    pub(crate) controllable: bool,
+    pub(crate) target: Concrete,
 }
 
 /// The tally of [`simulate`].
@@ -274,9 +294,14 @@ impl Random {
     }
 }
 
+/// The concrete semantics of a network: moves and delays on exact clock values.
+pub(crate) struct Semantics<'a> {
+    pub(crate) network: &'a Network,
+    pub(crate) query: &'a Query,
+}
+
 struct Simulator<'a> {
-    network: &'a Network,
-    query: &'a Query,
+    semantics: Semantics<'a>,
     strategy: &'a LoadedStrategy,
     random: Random,
 }
@@ -296,7 +321,8 @@ pub fn simulate(
     max_steps: usize,
     seed: u64,
 ) -> SimulationReport {
-    let mut simulator = Simulator { network, query, strategy, random: Random(seed | 1) };
+    let semantics = Semantics { network, query };
+    let mut simulator = Simulator { semantics, strategy, random: Random(seed | 1) };
     let mut report = SimulationReport { plays, ..SimulationReport::default() };
     for _ in 0..plays {
         match simulator.play(max_steps) {
@@ -351,8 +377,8 @@ fn condition_atoms(condition: &Condition, out: &mut Vec<Atom>) {
     }
 }
 
-impl Simulator<'_> {
-    fn initial(&self) -> Concrete {
+impl Semantics<'_> {
+    pub(crate) fn initial(&self) -> Concrete {
         Concrete {
             locations: self.network.initial_locations(),
             values: self.network.initial_values(),
@@ -360,7 +386,7 @@ impl Simulator<'_> {
         }
     }
 
-    fn invariant_holds(&self, state: &Concrete) -> Result<bool, Overflow> {
+    pub(crate) fn invariant_holds(&self, state: &Concrete) -> Result<bool, Overflow> {
         for (process, location) in state.locations.iter().enumerate() {
             for bound in &self.network.templates[process].location(*location).invariant {
                 for atom in atoms_of(&bound.as_constraint()) {
@@ -373,7 +399,7 @@ impl Simulator<'_> {
         Ok(true)
     }
 
-    fn guard_holds(
+    pub(crate) fn guard_holds(
         &self,
         state: &Concrete,
         process: TemplateId,
@@ -395,7 +421,7 @@ impl Simulator<'_> {
 
     /// Every move enabled at `state` whose target satisfies its invariant. Moves whose updates
     /// leave a variable's range are left out (the solver reports them as errors).
-    fn steps(&self, state: &Concrete) -> Result<Vec<Step>, Overflow> {
+    pub(crate) fn steps(&self, state: &Concrete) -> Result<Vec<Step>, Overflow> {
         let mut out = Vec::new();
         for (process, template) in self.network.templates.iter().enumerate() {
             let process_id = TemplateId(process as u32);
@@ -473,6 +499,24 @@ impl Simulator<'_> {
         Ok(Some(Step { edges, controllable, target }))
     }
 
+    pub(crate) fn describe(&self, state: &Concrete) -> String {
+        let mut out = String::from("(");
+        for (process, location) in state.locations.iter().enumerate() {
+            let template = &self.network.templates[process];
+            out.push_str(&format!(" {}.{}", template.name, template.location(*location).name));
+        }
+        out.push_str(" )");
+        for (variable, value) in self.network.variables.iter().zip(&state.values) {
+            out.push_str(&format!(" {}={value}", variable.name));
+        }
+        for (clock, value) in self.network.clocks.iter().zip(state.clocks.iter().skip(1)) {
+            out.push_str(&format!(" {}={}/{}", clock.name, value.numerator, value.denominator));
+        }
+        out
+    }
+}
+
+impl Simulator<'_> {
     fn rules(&self, state: &Concrete) -> Option<&Vec<LoadedRule>> {
         self.strategy.states.get(&(state.locations.clone(), state.values.clone()))
     }
@@ -496,14 +540,6 @@ impl Simulator<'_> {
         Ok(None)
     }
 
-    fn delayed(state: &Concrete, delay: Rational) -> Result<Concrete, Overflow> {
-        let mut next = state.clone();
-        for clock in next.clocks.iter_mut().skip(1) {
-            *clock = clock.checked_add(delay)?;
-        }
-        Ok(next)
-    }
-
     /// Representative delays from `state`: every breakpoint of every atom that matters here, and
     /// one point in every gap between them and after the last.
     fn sample_delays(
@@ -516,7 +552,7 @@ impl Simulator<'_> {
             rule.zone.iter().for_each(|c| atoms.extend(c.iter().copied()));
         }
         for (process, location) in state.locations.iter().enumerate() {
-            let template = &self.network.templates[process];
+            let template = &self.semantics.network.templates[process];
             for bound in &template.location(*location).invariant {
                 atoms.extend(atoms_of(&bound.as_constraint()));
             }
@@ -524,8 +560,8 @@ impl Simulator<'_> {
                 edge.clock_guard.iter().for_each(|c| atoms.extend(atoms_of(c)));
             }
         }
-        condition_atoms(&self.query.safe, &mut atoms);
-        if let Some(goal) = &self.query.goal {
+        condition_atoms(&self.semantics.query.safe, &mut atoms);
+        if let Some(goal) = &self.semantics.query.goal {
             condition_atoms(goal, &mut atoms);
         }
         let mut points = vec![Rational::ZERO];
@@ -551,31 +587,37 @@ impl Simulator<'_> {
     }
 
     fn play(&mut self, max_steps: usize) -> Result<Outcome, Overflow> {
-        let reachability = self.query.goal.is_some();
-        let mut state = self.initial();
-        if !self.invariant_holds(&state)? {
+        let reachability = self.semantics.query.goal.is_some();
+        let mut state = self.semantics.initial();
+        if !self.semantics.invariant_holds(&state)? {
             return Ok(Outcome::Lost("the initial state violates its invariant".into()));
         }
         for _ in 0..max_steps {
-            let goal = |s: &Concrete| match &self.query.goal {
+            let goal = |s: &Concrete| match &self.semantics.query.goal {
                 Some(goal) => condition_holds(goal, s),
                 None => Ok(false),
             };
             if goal(&state)? {
                 return Ok(Outcome::Won);
             }
-            if !condition_holds(&self.query.safe, &state)? {
+            if !condition_holds(&self.semantics.query.safe, &state)? {
                 return Ok(Outcome::Lost(format!(
                     "unsafe state reached: {}",
-                    self.describe(&state)
+                    self.semantics.describe(&state)
                 )));
             }
             let Some(rules) = self.rules(&state) else {
-                return Ok(Outcome::Lost(format!("no rule for {}", self.describe(&state))));
+                return Ok(Outcome::Lost(format!(
+                    "no rule for {}",
+                    self.semantics.describe(&state)
+                )));
             };
             let rules = rules.clone();
             if self.rule_at(&rules, &state)?.is_none() {
-                return Ok(Outcome::Lost(format!("no rule covers {}", self.describe(&state))));
+                return Ok(Outcome::Lost(format!(
+                    "no rule covers {}",
+                    self.semantics.describe(&state)
+                )));
             }
             // The controller's plan: the first representative delay where a take rule applies;
             // the delay stops early at the goal, and at the end of the invariant.
@@ -585,8 +627,8 @@ impl Simulator<'_> {
             let mut reaches_goal = false;
             let mut blocked = false;
             for delay in samples {
-                let at = Self::delayed(&state, delay)?;
-                if !self.invariant_holds(&at)? {
+                let at = delayed(&state, delay)?;
+                if !self.semantics.invariant_holds(&at)? {
                     blocked = true;
                     break;
                 }
@@ -595,10 +637,10 @@ impl Simulator<'_> {
                     reaches_goal = true;
                     break;
                 }
-                if !condition_holds(&self.query.safe, &at)? {
+                if !condition_holds(&self.semantics.query.safe, &at)? {
                     return Ok(Outcome::Lost(format!(
                         "waiting reaches the unsafe {}",
-                        self.describe(&at)
+                        self.semantics.describe(&at)
                     )));
                 }
                 let rule = self.rule_at(&rules, &at)?.map(|r| r.plan.clone());
@@ -613,7 +655,7 @@ impl Simulator<'_> {
                         let (_, at) = horizon.pop().unwrap_or((delay, state.clone()));
                         return Ok(Outcome::Lost(format!(
                             "waiting leaves the strategy at {}",
-                            self.describe(&at)
+                            self.semantics.describe(&at)
                         )));
                     }
                 }
@@ -623,7 +665,7 @@ impl Simulator<'_> {
             let mut interrupts = Vec::new();
             for (index, (_, at)) in horizon.iter().enumerate() {
                 let moves: Vec<Step> =
-                    self.steps(at)?.into_iter().filter(|s| !s.controllable).collect();
+                    self.semantics.steps(at)?.into_iter().filter(|s| !s.controllable).collect();
                 if !moves.is_empty() {
                     interrupts.push((index, moves));
                 }
@@ -634,7 +676,7 @@ impl Simulator<'_> {
                 // by doing nothing.
                 return Ok(Outcome::Lost(format!(
                     "the controller waits forever from {}",
-                    self.describe(&state)
+                    self.semantics.describe(&state)
                 )));
             }
             let must_move = idle && blocked;
@@ -657,11 +699,11 @@ impl Simulator<'_> {
             match plan {
                 Some((_, edges)) => {
                     let Some((_, at)) = horizon.last() else { return Ok(Outcome::Unfinished) };
-                    let steps = self.steps(at)?;
+                    let steps = self.semantics.steps(at)?;
                     let Some(step) = steps.into_iter().find(|s| s.edges == edges) else {
                         return Ok(Outcome::Lost(format!(
                             "the strategy takes a move that is not enabled at {}",
-                            self.describe(at)
+                            self.semantics.describe(at)
                         )));
                     };
                     state = step.target;
@@ -669,7 +711,7 @@ impl Simulator<'_> {
                 None if reachability => {
                     return Ok(Outcome::Lost(format!(
                         "time stops and nobody can move at {}",
-                        self.describe(&state)
+                        self.semantics.describe(&state)
                     )));
                 }
                 // Safety: time passes forever, or a deadlock, without leaving `safe`.
@@ -678,20 +720,94 @@ impl Simulator<'_> {
         }
         Ok(if reachability { Outcome::Unfinished } else { Outcome::Won })
     }
+}
 
-    fn describe(&self, state: &Concrete) -> String {
-        let mut out = String::from("(");
-        for (process, location) in state.locations.iter().enumerate() {
-            let template = &self.network.templates[process];
-            out.push_str(&format!(" {}.{}", template.name, template.location(*location).name));
-        }
-        out.push_str(" )");
-        for (variable, value) in self.network.variables.iter().zip(&state.values) {
-            out.push_str(&format!(" {}={value}", variable.name));
-        }
-        for (clock, value) in self.network.clocks.iter().zip(state.clocks.iter().skip(1)) {
-            out.push_str(&format!(" {}={}/{}", clock.name, value.numerator, value.denominator));
-        }
-        out
+pub(crate) fn delayed(state: &Concrete, delay: Rational) -> Result<Concrete, Overflow> {
+    let mut next = state.clone();
+    for clock in next.clocks.iter_mut().skip(1) {
+        *clock = clock.checked_add(delay)?;
     }
+    Ok(next)
+}
+
+/// Replays a counterexample on exact clock values: every delay stays within the invariants,
+/// every move is enabled where it is taken and leads to the state the play says, the goal (of
+/// a reachability query) is never reached, and the play ends as it says: at a point outside
+/// `safe`, or back in an earlier discrete state, or stuck.
+pub fn replay(network: &Network, query: &Query, play: &Counterexample) -> Result<(), String> {
+    let overflow = |_: Overflow| "a clock value overflowed".to_string();
+    let semantics = Semantics { network, query };
+    let goal = |state: &Concrete| match &query.goal {
+        Some(goal) => condition_holds(goal, state).map_err(overflow),
+        None => Ok(false),
+    };
+    let wait = |state: &Concrete, from: Rational, to: Rational| -> Result<Concrete, String> {
+        let delay = to.checked_sub(from).map_err(overflow)?;
+        if delay < Rational::ZERO {
+            return Err(format!("time goes back from {from} to {to}"));
+        }
+        let at = delayed(state, delay).map_err(overflow)?;
+        if !semantics.invariant_holds(&at).map_err(overflow)? {
+            return Err(format!("waiting until {to} breaks an invariant"));
+        }
+        Ok(at)
+    };
+    let mut state = semantics.initial();
+    let mut history = vec![(state.locations.clone(), state.values.clone())];
+    let mut time = Rational::ZERO;
+    for (number, step) in play.steps.iter().enumerate() {
+        let at = wait(&state, time, step.time)?;
+        if goal(&at)? {
+            return Err(format!("the goal holds before step {number}"));
+        }
+        let steps = semantics.steps(&at).map_err(overflow)?;
+        let Some(taken) = steps.into_iter().find(|s| s.edges == step.edges) else {
+            return Err(format!("step {number} is not enabled at {}", semantics.describe(&at)));
+        };
+        if taken.controllable != step.controllable {
+            return Err(format!("step {number} says the wrong player moves"));
+        }
+        let reached = &taken.target;
+        if *reached.locations != *step.state.locations
+            || *reached.values != *step.state.values
+            || reached.clocks != step.clocks
+        {
+            return Err(format!("step {number} leads to {}", semantics.describe(reached)));
+        }
+        state = taken.target;
+        history.push((state.locations.clone(), state.values.clone()));
+        time = step.time;
+    }
+    match play.end {
+        PlayEnd::Unsafe { time: end } => {
+            let at = wait(&state, time, end)?;
+            if condition_holds(&query.safe, &at).map_err(overflow)? {
+                return Err(format!("the play ends in a safe state {}", semantics.describe(&at)));
+            }
+        }
+        PlayEnd::GoalUnreachable { .. } | PlayEnd::Stuck { .. } | PlayEnd::Cycle { .. }
+            if query.goal.is_none() =>
+        {
+            return Err("a safety game ends only in an unsafe state".to_string());
+        }
+        PlayEnd::GoalUnreachable { .. } => {
+            if goal(&state)? {
+                return Err("the play ends in the goal".to_string());
+            }
+        }
+        PlayEnd::Stuck { time: end } => {
+            let at = wait(&state, time, end)?;
+            if goal(&at)? {
+                return Err("the play ends in the goal".to_string());
+            }
+        }
+        PlayEnd::Cycle { back_to } => {
+            let earlier = back_to.map_or(0, |step| step + 1);
+            let now = (state.locations.clone(), state.values.clone());
+            if history.get(earlier) != Some(&now) {
+                return Err(format!("the play does not come back to the state after {back_to:?}"));
+            }
+        }
+    }
+    Ok(())
 }

@@ -19,6 +19,8 @@ use pursue_tga::{Edge, Network, Synchronisation};
 use pursue_zones::{Dbm, Federation};
 use serde::Serialize;
 
+use crate::UnknownReason;
+use crate::budget::Budget;
 use crate::explore::{DiscreteId, DiscreteState, Move, MoveId};
 use crate::game::{Game, Kind, StateId};
 
@@ -80,8 +82,7 @@ pub(crate) fn record_reachability(
 ) {
     let mut rest = new_part;
     for (movement, into_winning) in takes {
-        let mut part = rest.clone();
-        part.intersect(&into_winning);
+        let part = unmerged_intersection(&rest, &into_winning);
         if !part.is_empty() {
             rest.subtract(&part);
             rules.push(RawRule { discrete, zone: part, action: RawAction::Take(movement) });
@@ -90,6 +91,18 @@ pub(crate) fn record_reachability(
     if !rest.is_empty() {
         rules.push(RawRule { discrete, zone: rest, action: RawAction::Wait });
     }
+}
+
+/// `a ∩ b` DBM by DBM, without [`Federation::intersect`]'s merging: rules are merged once, when
+/// the strategy is extracted.
+fn unmerged_intersection(a: &Federation, b: &Federation) -> Federation {
+    let mut out = Federation::empty(a.dim());
+    for zone in b.iter() {
+        let mut piece = a.clone();
+        piece.intersect_dbm(zone);
+        out.union(&piece);
+    }
+    out
 }
 
 fn safety_rules(game: &Game<'_>) -> Vec<RawRule> {
@@ -139,7 +152,7 @@ fn safety_rules(game: &Game<'_>) -> Vec<RawRule> {
     rules
 }
 
-pub(crate) fn extract(game: &Game<'_>) -> Strategy {
+pub(crate) fn extract(game: &Game<'_>, budget: &Budget) -> Result<Strategy, UnknownReason> {
     let (kind, raw) = match game.kind {
         Kind::Reachability => (StrategyKind::Reachability, None),
         Kind::Safety => (StrategyKind::Safety, Some(safety_rules(game))),
@@ -150,7 +163,10 @@ pub(crate) fn extract(game: &Game<'_>) -> Strategy {
     let mut covered: Vec<Option<Federation>> = vec![None; game.product.discrete_states.len()];
     let mut merged: Vec<Vec<(RawAction, Federation)>> =
         vec![Vec::new(); game.product.discrete_states.len()];
-    for rule in raw_rules {
+    for (number, rule) in raw_rules.iter().enumerate() {
+        if number % 256 == 255 {
+            budget.check(game.memory_bytes)?;
+        }
         let slot = rule.discrete.0 as usize;
         let seen = covered[slot].get_or_insert_with(|| Federation::empty(dim));
         let mut zone = rule.zone.clone();
@@ -158,13 +174,11 @@ pub(crate) fn extract(game: &Game<'_>) -> Strategy {
         if zone.is_empty() {
             continue;
         }
-        seen.union(&zone);
+        // `seen ∪ (zone \ seen)` is `seen ∪ zone`, and the whole zone has fewer pieces.
+        seen.union(&rule.zone);
         let rules = &mut merged[slot];
         match rules.iter_mut().find(|(action, _)| *action == rule.action) {
-            Some((_, existing)) => {
-                existing.union(&zone);
-                existing.reduce();
-            }
+            Some((_, existing)) => existing.union(&zone),
             None => rules.push((rule.action, zone)),
         }
     }
@@ -173,6 +187,7 @@ pub(crate) fn extract(game: &Game<'_>) -> Strategy {
         if rules.is_empty() {
             continue;
         }
+        budget.check(game.memory_bytes)?;
         let rules = rules
             .into_iter()
             .map(|(action, mut zone)| {
@@ -186,7 +201,7 @@ pub(crate) fn extract(game: &Game<'_>) -> Strategy {
             .collect();
         states.push(StrategyState { state: game.product.discrete_states[slot].clone(), rules });
     }
-    Strategy { kind, states }
+    Ok(Strategy { kind, states })
 }
 
 impl Strategy {

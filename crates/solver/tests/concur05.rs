@@ -209,27 +209,27 @@ fn always_avoiding_l4_is_won() {
         |m| Query { safe: Condition::negation(m.at(m.l4)), goal: None },
         false,
         expect![[r#"
-        control: A[] !Main.L4
-        feasible
-        explored states: 6
+            control: A[] !Main.L4
+            feasible
+            explored states: 6
 
-        Strategy to avoid losing:
+            Strategy to avoid losing:
 
-        State: ( Main.L0 )
-        When you are in (x<=1), take transition Main.L0->Main.L1 { x <= 1, tau, 1 }
+            State: ( Main.L0 )
+            When you are in (x<=1), take transition Main.L0->Main.L1 { x <= 1, tau, 1 }
 
-        State: ( Main.L1 )
-        While you are in (true), wait.
+            State: ( Main.L1 )
+            While you are in (true), wait.
 
-        State: ( Main.L2 )
-        While you are in (true), wait.
+            State: ( Main.L2 )
+            While you are in (true), wait.
 
-        State: ( Main.goal )
-        While you are in (2<=x), wait.
+            State: ( Main.goal )
+            While you are in (true), wait.
 
-        State: ( Main.L3 )
-        While you are in (true), wait.
-    "#]],
+            State: ( Main.L3 )
+            While you are in (true), wait.
+        "#]],
     );
 }
 

@@ -3,6 +3,7 @@
 
 use proptest::prelude::*;
 use pursue_solver::reference::solve_by_regions;
+use pursue_solver::simulate::replay;
 use pursue_solver::{Condition, Query, SolveOptions, solve};
 use pursue_tga::{
     ClockConstraint, ClockId, Edge, Location, LocationId, Network, Relation, Template, TemplateId,
@@ -154,6 +155,7 @@ proptest! {
 #[test]
 fn most_random_games_are_compared_and_both_verdicts_occur() {
     let mut compared = [[0_usize; 2]; 2];
+    let mut replayed = 0;
     let mut skipped = Vec::new();
     for seed in 0..500_u64 {
         let (network, query) = random_game(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
@@ -178,12 +180,22 @@ fn most_random_games_are_compared_and_both_verdicts_occur() {
             pursue_tga::dump::dump(&network),
             query.to_uppaal(&network)
         );
+        if solution.verdict == pursue_solver::Verdict::Unfeasible {
+            let play = solution.counterexample.as_ref().unwrap_or_else(|| {
+                panic!("seed {seed}: no counterexample\n{}", pursue_tga::dump::dump(&network))
+            });
+            if let Err(why) = replay(&network, &query, play) {
+                panic!("seed {seed}: {why}\n{play:?}\n{}", pursue_tga::dump::dump(&network));
+            }
+            replayed += 1;
+        }
         let kind = usize::from(query.goal.is_none());
         let won = usize::from(expected == pursue_solver::Verdict::Feasible);
         compared[kind][won] += 1;
     }
     eprintln!(
-        "compared [reachability, safety] × [lost, won]: {compared:?}; skipped: {}",
+        "compared [reachability, safety] × [lost, won]: {compared:?}; skipped: {}; \
+         counterexamples replayed: {replayed}",
         skipped.len()
     );
     skipped.sort();

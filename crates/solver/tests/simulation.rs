@@ -1,11 +1,12 @@
 //! The simulator (which shares no code with the zone solver) plays every synthesised strategy
-//! against a random environment on exact rational clocks and must never lose.
+//! against a random environment on exact rational clocks and must never lose, and replays
+//! every counterexample, which must be a legal play ending where it says.
 
 mod common;
 
 use std::time::Duration;
 
-use pursue_solver::simulate::{LoadedStrategy, simulate};
+use pursue_solver::simulate::{LoadedStrategy, replay, simulate};
 use pursue_solver::{Query, SolveOptions, Verdict, solve};
 
 const PLAYS: usize = 200;
@@ -16,6 +17,13 @@ fn play(name: &str, network: &pursue_tga::Network, budget: Duration) -> Result<S
     let query = Query::of_network(network);
     let options = SolveOptions { time_limit: Some(budget), ..SolveOptions::default() };
     let solution = solve(network, &query, options).map_err(|e| format!("{name}: {e}"))?;
+    if solution.verdict == Verdict::Unfeasible {
+        let Some(play) = solution.counterexample else {
+            return Err(format!("{name}: unfeasible without a counterexample"));
+        };
+        replay(network, &query, &play).map_err(|e| format!("{name}: counterexample: {e}"))?;
+        return Ok(format!("{name}: counterexample of {} steps replayed", play.steps.len()));
+    }
     let Some(strategy) = solution.strategy else {
         return Ok(format!("{name}: {} (no strategy to play)", solution.verdict));
     };

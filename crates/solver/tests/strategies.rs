@@ -1,8 +1,8 @@
-//! Strategy texts of small PuRSUE-ML models (paper profile), and the simulator catching wrong
-//! strategies.
+//! Strategy and counterexample texts of small PuRSUE-ML models (paper profile), and the
+//! simulator catching wrong strategies.
 
 use expect_test::{Expect, expect};
-use pursue_solver::simulate::{LoadedStrategy, simulate};
+use pursue_solver::simulate::{LoadedStrategy, replay, simulate};
 use pursue_solver::{Query, SolveOptions, solve};
 use pursue_translation::Profile;
 
@@ -22,6 +22,10 @@ fn check(model: &str, expect: Expect) {
             .expect("the JSON strategy reads back");
         let report = simulate(&network, &query, &loaded, 100, 100, 7);
         assert!(report.losses.is_empty(), "{:?}", report.losses);
+    }
+    if let Some(play) = &solution.counterexample {
+        out.push_str(&play.to_text(&network));
+        replay(&network, &query, play).expect("the counterexample replays");
     }
     expect.assert_eq(&out);
 }
@@ -63,7 +67,7 @@ fn an_uncontrollable_trigger_must_be_answered_in_time() {
             Strategy to avoid losing:
 
             State: ( caller.a server.a obj.idle ) Pcaller=1 Pserver=1
-            While you are in (Ccaller==Cobj && Cserver<=Ccaller) || (Ccaller-Cobj<-1 && Cserver<=Ccaller), wait.
+            While you are in (Cserver<=Ccaller && Cserver<=Cobj), wait.
 
             State: ( caller.a server.a obj.atRisk ) Pcaller=1 Pserver=1
             When you are in (Ccaller<=5 && 1<Cserver && Ccaller==Cobj && Ccaller<=Cserver) || (Cobj<=5 && Ccaller-Cobj<-1 && Cobj<=Cserver), take transition server.a->server.a { Cserver > 1, serve!, Cserver := 0 } obj.atRisk->obj.idle { 1, serve?, 1 }
@@ -79,6 +83,8 @@ fn an_event_the_environment_controls_cannot_be_forced() {
         expect![[r#"
             control: A<> reachObj.win
             unfeasible
+            Counterexample (the environment wins):
+            0  no move of the controller leads towards the goal
         "#]],
     );
 }
@@ -158,4 +164,53 @@ fn the_region_solver_gives_the_seven_concur05_verdicts() {
         control: A[] Main.x <= 1: unfeasible
     "#]]
     .assert_eq(&out);
+}
+
+#[test]
+fn a_reaction_too_slow_for_the_robot_is_lost() {
+    check(
+        "poi a\npoi b\nconnect a and b distance 5\nevent call location a\nevent serve location b\n\
+         agent caller location a can_do call\n\
+         agent robot controllable mobile 1 location a can_do serve\n\
+         objective: if call then serve within 3\n",
+        expect![[r#"
+            control: A[] !obj.lose
+            unfeasible
+            Counterexample (the environment wins):
+            3/2  environment  caller.a->caller.a { Ccaller > 1, call!, Ccaller := 0 } obj.idle->obj.atRisk { 1, call?, Cobj := 0 }  ->  ( caller.a robot.a obj.atRisk ) Pcaller=1 Probot=1
+            5  environment  obj.atRisk->obj.lose { Cobj > 3, tau, 1 }  ->  ( caller.a robot.a obj.lose ) Pcaller=1 Probot=1
+            5  the state is not safe
+        "#]],
+    );
+}
+
+#[test]
+fn a_goal_the_thief_keeps_away_from_is_lost() {
+    check(
+        "poi a\npoi b\npoi c\nconnect a and b distance 2\nconnect b and c distance 2\n\
+         connect c and a distance 2\nevent catch collaborative\n\
+         agent police controllable mobile 2 location a can_do catch\n\
+         agent thief mobile 1 location c reacts_to catch\n\
+         reach_objective: do catch\n",
+        expect![[r#"
+            control: A<> reachObj.win
+            unfeasible
+            Counterexample (the environment wins):
+            3/2  controller  police.a->police.going_a_to_c { Cpolice > 1, tau, Ppolice := -13, Cpolice := 0 }  ->  ( police.going_a_to_c thief.c reachObj.unlocked ) Ppolice=-13 Pthief=3 Legpolice=0
+            6  controller  police.going_a_to_c->police.c { Cpolice > 4, tau, Ppolice := 3, Legpolice := 0, Cpolice := 0 }  ->  ( police.c thief.c reachObj.unlocked ) Ppolice=3 Pthief=3 Legpolice=0
+            6  environment  thief.c->thief.going_c_to_b { Cthief > 1, tau, Pthief := -32, Cthief := 0 }  ->  ( police.c thief.going_c_to_b reachObj.unlocked ) Ppolice=3 Pthief=-32 Legpolice=0
+            15/2  controller  police.c->police.going_c_to_b { Cpolice > 1, tau, Ppolice := -32, Cpolice := 0 }  ->  ( police.going_c_to_b thief.going_c_to_b reachObj.unlocked ) Ppolice=-32 Pthief=-32 Legpolice=0
+            17/2  environment  thief.going_c_to_b->thief.b { Cthief > 2, tau, Pthief := 2, Cthief := 0 }  ->  ( police.going_c_to_b thief.b reachObj.unlocked ) Ppolice=-32 Pthief=2 Legpolice=0
+            12  controller  police.going_c_to_b->police.b { Cpolice > 4, tau, Ppolice := 2, Legpolice := 0, Cpolice := 0 }  ->  ( police.b thief.b reachObj.unlocked ) Ppolice=2 Pthief=2 Legpolice=0
+            12  environment  thief.b->thief.going_b_to_a { Cthief > 1, tau, Pthief := -21, Cthief := 0 }  ->  ( police.b thief.going_b_to_a reachObj.unlocked ) Ppolice=2 Pthief=-21 Legpolice=0
+            27/2  controller  police.b->police.going_b_to_a { Cpolice > 1, tau, Ppolice := -21, Cpolice := 0 }  ->  ( police.going_b_to_a thief.going_b_to_a reachObj.unlocked ) Ppolice=-21 Pthief=-21 Legpolice=0
+            29/2  environment  thief.going_b_to_a->thief.a { Cthief > 2, tau, Pthief := 1, Cthief := 0 }  ->  ( police.going_b_to_a thief.a reachObj.unlocked ) Ppolice=-21 Pthief=1 Legpolice=0
+            18  controller  police.going_b_to_a->police.a { Cpolice > 4, tau, Ppolice := 1, Legpolice := 0, Cpolice := 0 }  ->  ( police.a thief.a reachObj.unlocked ) Ppolice=1 Pthief=1 Legpolice=0
+            18  environment  thief.a->thief.going_a_to_b { Cthief > 1, tau, Pthief := -12, Cthief := 0 }  ->  ( police.a thief.going_a_to_b reachObj.unlocked ) Ppolice=1 Pthief=-12 Legpolice=0
+            39/2  controller  police.a->police.going_a_to_b { Cpolice > 1, tau, Ppolice := -12, Cpolice := 0 }  ->  ( police.going_a_to_b thief.going_a_to_b reachObj.unlocked ) Ppolice=-12 Pthief=-12 Legpolice=0
+            41/2  environment  thief.going_a_to_b->thief.b { Cthief > 2, tau, Pthief := 2, Cthief := 0 }  ->  ( police.going_a_to_b thief.b reachObj.unlocked ) Ppolice=-12 Pthief=2 Legpolice=0
+            24  controller  police.going_a_to_b->police.b { Cpolice > 4, tau, Ppolice := 2, Legpolice := 0, Cpolice := 0 }  ->  ( police.b thief.b reachObj.unlocked ) Ppolice=2 Pthief=2 Legpolice=0
+            back to the state after move 6, forever
+        "#]],
+    );
 }
