@@ -1,8 +1,10 @@
 //! `pursue`: the command line of the PuRSUE-ML toolchain. One binary, many modes; each mode
 //! lives in its own module and only calls the library crates.
 
+mod bench;
 mod check;
 mod fmt;
+mod generate;
 mod lsp;
 mod solve;
 mod translate;
@@ -74,6 +76,17 @@ enum Command {
         game: GameArgs,
         #[arg(long, value_enum, default_value_t = StrategyFormat::Text)]
         format: StrategyFormat,
+    },
+    /// Solve models several times and print, per model and profile, the verdict, explored
+    /// states, strategy size, median time and peak memory.
+    Bench(bench::BenchArgs),
+    /// Solve one model once and print its statistics as JSON (what `bench` runs per solve).
+    #[command(hide = true)]
+    BenchOne(bench::BenchOneArgs),
+    /// Write a model of a scalability family.
+    Generate {
+        #[command(subcommand)]
+        family: generate::Family,
     },
 }
 
@@ -190,6 +203,9 @@ fn main() -> ExitCode {
         Command::Strategy { game, format } => {
             solve::strategy(&game.input(), &game.limits(), format == StrategyFormat::Json)
         }
+        Command::Bench(arguments) => bench::run(&arguments),
+        Command::BenchOne(arguments) => bench::run_one(&arguments),
+        Command::Generate { family } => generate::run(&family),
     };
     ExitCode::from(status)
 }
