@@ -1,15 +1,17 @@
 //! `pursue solve` and `pursue strategy`: play the timed game of a model (or of an UPPAAL-TIGA
-//! model) and print the verdict or the controller's strategy.
+//! model) and print the verdict, with its explanation for a model (`pursue-explain`), or the
+//! controller's strategy.
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
+use pursue_explain::{ExplainOptions, Explanation};
 use pursue_solver::{Query, Solution, SolveOptions, Verdict};
 use pursue_tga::Network;
 use pursue_translation::Profile;
 
 use crate::exit;
-use crate::translate::load_model;
+use crate::translate::{load_model, load_model_and_text};
 
 /// The game has no strategy for the controller... or could not be decided in the budget.
 pub(crate) const UNDECIDED: u8 = 3;
@@ -68,14 +70,21 @@ fn load(input: &Input<'_>) -> Result<(Network, Query, String), u8> {
     }
 }
 
+impl Limits {
+    fn time_limit(&self) -> Option<Duration> {
+        self.timeout_seconds.filter(|s| s.is_finite() && *s >= 0.0).map(Duration::from_secs_f64)
+    }
+
+    fn memory_limit_bytes(&self) -> Option<u64> {
+        self.max_memory_mib.map(|mib| mib.saturating_mul(1 << 20))
+    }
+}
+
 fn run(input: &Input<'_>, limits: &Limits) -> Result<(Network, String, Solution), u8> {
     let (network, query, text) = load(input)?;
     let options = SolveOptions {
-        time_limit: limits
-            .timeout_seconds
-            .filter(|s| s.is_finite() && *s >= 0.0)
-            .map(Duration::from_secs_f64),
-        memory_limit_bytes: limits.max_memory_mib.map(|mib| mib.saturating_mul(1 << 20)),
+        time_limit: limits.time_limit(),
+        memory_limit_bytes: limits.memory_limit_bytes(),
         time_locks_are_safe: limits.time_locks_are_safe,
         ..SolveOptions::default()
     };
@@ -96,11 +105,56 @@ fn status(verdict: Verdict) -> u8 {
     }
 }
 
-pub(crate) fn solve(input: &Input<'_>, limits: &Limits, json: bool) -> u8 {
-    let (_network, query, solution) = match run(input, limits) {
-        Ok(result) => result,
-        Err(status) => return status,
+/// A model's game, solved and explained.
+fn explain(file: &Path, profile: Profile, limits: &Limits) -> Result<Explained, u8> {
+    let (model, text) = load_model_and_text(file)?;
+    let options = ExplainOptions {
+        time_limit: limits.time_limit(),
+        memory_limit_bytes: limits.memory_limit_bytes(),
+        time_locks_are_safe: limits.time_locks_are_safe,
+        ..ExplainOptions::default()
     };
+    match pursue_explain::explain(&model, profile, &options) {
+        Ok(explanation) => Ok(Explained { model, text, explanation }),
+        Err(error) => {
+            eprintln!("error: {error}");
+            Err(exit::USAGE)
+        }
+    }
+}
+
+struct Explained {
+    model: pursue_semantics::model::Model,
+    text: String,
+    explanation: Explanation,
+}
+
+pub(crate) fn solve(input: &Input<'_>, limits: &Limits, json: bool) -> u8 {
+    match *input {
+        Input::Model { file, profile } => match explain(file, profile, limits) {
+            Ok(explained) => {
+                let explanation = &explained.explanation;
+                let query = explanation.query.to_uppaal(&explanation.network);
+                report(&query, &explanation.solution, Some(&explained), json)
+            }
+            Err(status) => status,
+        },
+        Input::Uppaal { .. } => match run(input, limits) {
+            Ok((network, query, solution)) => {
+                let status = report(&query, &solution, None, json);
+                // Without a model the play can only be told in the network's terms.
+                if let Some(play) = solution.counterexample.as_ref().filter(|_| !json) {
+                    print!("{}", play.to_text(&network));
+                }
+                status
+            }
+            Err(status) => status,
+        },
+    }
+}
+
+/// Prints the verdict, and the explanation when there is one; returns the exit status.
+fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json: bool) -> u8 {
     let statistics = &solution.statistics;
     let size = solution.strategy.as_ref().map(|s| s.size());
     let reason = match solution.verdict {
@@ -116,6 +170,19 @@ pub(crate) fn solve(input: &Input<'_>, limits: &Limits, json: bool) -> u8 {
             "peak_memory_bytes": statistics.peak_memory_bytes,
             "strategy": size.map(|(states, rules)| serde_json::json!({"states": states, "rules": rules})),
             "reason": reason,
+            "counterexample": explained.map_or(serde_json::Value::Null, |e| {
+                e.explanation.counterexample_json(&e.model, &e.text)
+            }),
+            "unfeasible_objectives": explained.map_or(serde_json::json!([]), |e| {
+                e.explanation.unfeasible_objectives_json(&e.model, &e.text)
+            }),
+            // `false` when the search for a smaller conflict ran out of time.
+            "unfeasible_objectives_complete": explained
+                .and_then(|e| e.explanation.conflict.as_ref())
+                .map(|conflict| conflict.complete),
+            "first_decisions": explained.map_or(serde_json::json!([]), |e| {
+                e.explanation.first_decisions_json(&e.text)
+            }),
         });
         println!("{value}");
     } else {
@@ -135,6 +202,9 @@ pub(crate) fn solve(input: &Input<'_>, limits: &Limits, json: bool) -> u8 {
         );
         if let Some((states, rules)) = size {
             println!("strategy: {states} states, {rules} rules");
+        }
+        if let Some(e) = explained {
+            print!("{}", e.explanation.render_human(&e.model, &e.text));
         }
     }
     status(solution.verdict)

@@ -9,13 +9,18 @@ use crate::{check, exit};
 
 /// Reads and checks a model; on errors prints them and gives the exit status to return.
 pub(crate) fn load_model(path: &Path) -> Result<Model, u8> {
+    load_model_and_text(path).map(|(model, _)| model)
+}
+
+/// As [`load_model`], with the model's source text.
+pub(crate) fn load_model_and_text(path: &Path) -> Result<(Model, String), u8> {
     let text = std::fs::read_to_string(path).map_err(|error| {
         eprintln!("error: cannot read {}: {error}", path.display());
         exit::USAGE
     })?;
     let analysis = analyze(&text);
     match analysis.model {
-        Some(model) => Ok(model),
+        Some(model) => Ok((model, text)),
         None => {
             let mut out = Vec::new();
             let colour = std::io::IsTerminal::is_terminal(&std::io::stderr());

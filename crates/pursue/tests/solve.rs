@@ -63,14 +63,17 @@ fn a_winnable_model_exits_zero() {
     check(
         &["solve", "feasible.pml"],
         expect![[r#"
-        status: Some(0)
-        stdout:
-        control: A<> reachObj.win
-         -- feasible: the controller has a winning strategy
-        <statistics>
-        strategy: 1 states, 2 rules
-        stderr:
-    "#]],
+            status: Some(0)
+            stdout:
+            control: A<> reachObj.win
+             -- feasible: the controller has a winning strategy
+            <statistics>
+            strategy: 1 states, 2 rules
+            first decisions in the initial state:
+              while t ≤ 1: wait
+              when t > 1: bot does e at a
+            stderr:
+        "#]],
     );
 }
 
@@ -80,19 +83,91 @@ fn a_lost_model_exits_one_in_json() {
     check(
         &["solve", "--format", "json", "unfeasible.pml"],
         expect![[r#"
-        status: Some(1)
-        stdout:
-        {
-          "elapsed_ms": "<masked>",
-          "explored_states": 2,
-          "peak_memory_bytes": "<masked>",
-          "query": "control: A<> reachObj.win",
-          "reason": null,
-          "strategy": null,
-          "verdict": "unfeasible"
-        }
-        stderr:
-    "#]],
+            status: Some(1)
+            stdout:
+            {
+              "counterexample": {
+                "objective": {
+                  "source": {
+                    "end": {
+                      "character": 15,
+                      "line": 3
+                    },
+                    "start": {
+                      "character": 11,
+                      "line": 3
+                    }
+                  },
+                  "text": "do e"
+                },
+                "steps": [],
+                "violation": {
+                  "kind": "controller_stuck",
+                  "message": "from 0 on, the controller has no move towards `do e` and the environment need not move: `do e` is never achieved",
+                  "related": [
+                    {
+                      "label": "objective do e",
+                      "source": {
+                        "end": {
+                          "character": 15,
+                          "line": 3
+                        },
+                        "start": {
+                          "character": 11,
+                          "line": 3
+                        }
+                      }
+                    }
+                  ],
+                  "time": "0"
+                }
+              },
+              "elapsed_ms": "<masked>",
+              "explored_states": 2,
+              "first_decisions": [],
+              "peak_memory_bytes": "<masked>",
+              "query": "control: A<> reachObj.win",
+              "reason": null,
+              "strategy": null,
+              "unfeasible_objectives": [
+                {
+                  "source": {
+                    "end": {
+                      "character": 15,
+                      "line": 3
+                    },
+                    "start": {
+                      "character": 11,
+                      "line": 3
+                    }
+                  },
+                  "text": "do e"
+                }
+              ],
+              "unfeasible_objectives_complete": true,
+              "verdict": "unfeasible"
+            }
+            stderr:
+        "#]],
+    );
+}
+
+#[test]
+fn a_lost_model_is_explained() {
+    model_file("explained.pml", UNFEASIBLE);
+    check(
+        &["solve", "explained.pml"],
+        expect![[r#"
+            status: Some(1)
+            stdout:
+            control: A<> reachObj.win
+             -- unfeasible: the environment can always win
+            <statistics>
+            counterexample (the environment wins whatever the controller does):
+              (no move is needed)
+              so from 0 on, the controller has no move towards `do e` and the environment need not move: `do e` is never achieved [4:12]
+            stderr:
+        "#]],
     );
 }
 
@@ -143,12 +218,16 @@ fn a_timeout_exits_three() {
             status: Some(3)
             stdout:
             {
+              "counterexample": null,
               "elapsed_ms": "<masked>",
               "explored_states": "<masked>",
+              "first_decisions": [],
               "peak_memory_bytes": "<masked>",
               "query": "control: A[ !reachObj.late && !obj.lose && !(SvaultOpen == 1 && (SalarmArmed == 1 || SlightsOn == 0)) && !(patrolBot.lobby && cleaner.lobby || patrolBot.gallery && (cleaner.gallery || cleaner.doing_mop_in_gallery) || patrolBot.hall && (cleaner.hall || cleaner.doing_mop_in_hall) || (patrolBot.vault || patrolBot.doing_checkVault_in_vault) && (cleaner.vault || cleaner.doing_mop_in_vault) || patrolBot.going_lobby_to_gallery && cleaner.going_gallery_to_lobby || patrolBot.going_gallery_to_lobby && cleaner.going_lobby_to_gallery || patrolBot.going_lobby_to_hall && cleaner.going_hall_to_lobby || patrolBot.going_hall_to_lobby && cleaner.going_lobby_to_hall) U reachObj.win ]",
               "reason": "timeout",
               "strategy": null,
+              "unfeasible_objectives": [],
+              "unfeasible_objectives_complete": null,
               "verdict": "unknown"
             }
             stderr:
@@ -165,8 +244,39 @@ fn the_original_profile_is_selectable() {
             status: Some(0)
             stdout:
             {
+              "counterexample": null,
               "elapsed_ms": "<masked>",
-              "explored_states": 5,
+              "explored_states": 4,
+              "first_decisions": [
+                {
+                  "action": "waits",
+                  "agent": null,
+                  "related": [],
+                  "waits": true,
+                  "when": "t = 0"
+                },
+                {
+                  "action": "`do e` counts from now on",
+                  "agent": null,
+                  "related": [
+                    {
+                      "label": "objective do e",
+                      "source": {
+                        "end": {
+                          "character": 15,
+                          "line": 3
+                        },
+                        "start": {
+                          "character": 11,
+                          "line": 3
+                        }
+                      }
+                    }
+                  ],
+                  "waits": false,
+                  "when": "t > 0"
+                }
+              ],
               "peak_memory_bytes": "<masked>",
               "query": "control: A<> reachObj.win",
               "reason": null,
@@ -174,6 +284,8 @@ fn the_original_profile_is_selectable() {
                 "rules": 4,
                 "states": 2
               },
+              "unfeasible_objectives": [],
+              "unfeasible_objectives_complete": null,
               "verdict": "feasible"
             }
             stderr:
@@ -193,6 +305,27 @@ fn uppaal_models_are_read_with_their_query() {
          -- feasible: the controller has a winning strategy
         <statistics>
         strategy: 4 states, 7 rules
+        stderr:
+    "#]],
+    );
+}
+
+#[test]
+fn an_unfeasible_uppaal_model_gets_its_counterexample_in_network_terms() {
+    let model = repository_file("crates/tga/tests/data/concur05.xml");
+    let query = model_file("safety.q", "control: A[] not Main.L2\n");
+    let query = query.to_string_lossy();
+    check(
+        &["solve", "--uppaal", &model, "--query", &query],
+        expect![[r#"
+        status: Some(1)
+        stdout:
+        control: A[] !Main.L2
+         -- unfeasible: the environment can always win
+        <statistics>
+        Counterexample (the environment wins):
+        0  environment  Main.L0->Main.L2 { Main.x < 1, tau, Main.x := 0 }  ->  ( Main.L2 )
+        0  the state is not safe
         stderr:
     "#]],
     );

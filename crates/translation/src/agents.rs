@@ -14,7 +14,7 @@ use pursue_tga::{
 };
 
 use crate::layout::{self, At};
-use crate::{Profile, Translator};
+use crate::{EdgeOrigin, LocationOrigin, Place, Profile, TemplateOrigin, Translator};
 
 /// Where an agent automaton keeps what: the objectives' predicates are built from this.
 pub(crate) struct AgentTemplate {
@@ -174,6 +174,9 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
         });
 
     let mut template = Template::new(name.clone());
+    // Beside the template: the origin of each location and edge, in the order they are added.
+    let mut locations = Vec::new();
+    let mut edges = Vec::new();
     let mut local = Scope::new();
     let geometry = layout::AgentGeometry::new(model, agent);
 
@@ -181,6 +184,7 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
     for &x in &pois {
         let location = Location::new(local.claim(&model.poi(x).name)).at_point(geometry.poi(x));
         poi_location[x.index()] = Some(template.add_location(location));
+        locations.push(LocationOrigin::At(x));
     }
     template.initial = poi_location[agent.location.index()].unwrap_or(LocationId(0));
     let poi = |x: PoiId| poi_location[x.index()];
@@ -203,6 +207,8 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
                 .with_invariant(UpperBound::new(clock, travel.saturating_add(1)))
                 .at_point(geometry.moving(arc.from, arc.to, leg)),
         );
+        let (from_poi, to_poi, connection) = (arc.from, arc.to, arc.connection);
+        locations.push(LocationOrigin::Moving { from: from_poi, to: to_poi, connection });
         moving.push((arc.from, arc.to, arc.connection, location));
 
         let mut departure = Edge::new(from, location, controllable)
@@ -217,7 +223,17 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
             ));
             departure = departure.send(tr.network.add_channel(channel_name));
         }
-        movement_edges.push(departure);
+        movement_edges.push((
+            departure,
+            EdgeOrigin::Depart { agent: id, from: from_poi, to: to_poi, connection },
+        ));
+        let arrival = |forced| EdgeOrigin::Arrive {
+            agent: id,
+            from: from_poi,
+            to: to_poi,
+            connection,
+            forced,
+        };
 
         let arrive = |edge: Edge| {
             let edge = edge.reset(clock).assign(position, Expr::int(tr.poi_code(arc.to)));
@@ -226,23 +242,30 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
                 None => edge,
             }
         };
-        movement_edges.push(arrive(
-            Edge::new(location, to, controllable).when_clock(ClockConstraint::simple(
+        movement_edges.push((
+            arrive(Edge::new(location, to, controllable).when_clock(ClockConstraint::simple(
                 clock,
                 Relation::Gt,
                 travel,
-            )),
+            ))),
+            arrival(false),
         ));
         if profile == Profile::Paper && controllable {
             // At the invariant's bound the environment may complete the move, so that a
             // controller cannot stop time by never arriving.
-            movement_edges.push(arrive(Edge::new(location, to, false).when_clock(
-                ClockConstraint::simple(clock, Relation::Ge, travel.saturating_add(1)),
-            )));
+            movement_edges.push((
+                arrive(Edge::new(location, to, false).when_clock(ClockConstraint::simple(
+                    clock,
+                    Relation::Ge,
+                    travel.saturating_add(1),
+                ))),
+                arrival(true),
+            ));
         }
     }
-    for edge in movement_edges {
+    for (edge, origin) in movement_edges {
         template.add_edge(edge);
+        edges.push(origin);
     }
 
     // Durable events the agent does.
@@ -270,7 +293,9 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
                 .with_invariant(UpperBound::new(clock, duration.saturating_add(1)))
                 .at_point(geometry.busy(x, busy.len())),
             );
+            locations.push(LocationOrigin::Doing { event, at: x });
             busy.push((x, location));
+            edges.push(EdgeOrigin::StartEvent { agent: id, event, at: x });
             template.add_edge(
                 Edge::new(standing, location, controllable)
                     .when_clock(dwell)
@@ -287,10 +312,12 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
             };
             template.add_edge(end(Edge::new(location, standing, controllable)
                 .when_clock(ClockConstraint::simple(clock, Relation::Gt, duration))));
+            edges.push(EdgeOrigin::EndEvent { agent: id, event, at: x, forced: false });
             if profile == Profile::Paper && controllable {
                 template.add_edge(end(Edge::new(location, standing, false).when_clock(
                     ClockConstraint::simple(clock, Relation::Ge, duration.saturating_add(1)),
                 )));
+                edges.push(EdgeOrigin::EndEvent { agent: id, event, at: x, forced: true });
             }
         }
     }
@@ -319,7 +346,10 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
                     )))
                     .at_point(geometry.busy(x, busy.len())),
                 );
+                locations.push(LocationOrigin::Reacting { event, at: x });
                 busy.push((x, location));
+                edges.push(EdgeOrigin::React { agent: id, event, at: x });
+                edges.push(EdgeOrigin::ReactEnd { agent: id, event, at: x });
                 template.add_edge(
                     Edge::new(standing, location, true)
                         .when(guard)
@@ -361,11 +391,12 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
                     .send(start)
                     .reset(clock),
             );
+            edges.push(EdgeOrigin::Event { agent: id, event, at: Place::At(x) });
         }
     }
     for &event in &moving_events {
         let start = tr.start[event.index()];
-        for &(x, y, _, location) in &moving {
+        for &(x, y, connection, location) in &moving {
             if prevented_between(model, id, event, x, y) {
                 continue;
             }
@@ -387,9 +418,11 @@ pub(crate) fn build(tr: &mut Translator<'_>, id: AgentId) -> AgentTemplate {
                 (Profile::Paper, None) => {}
             }
             template.add_edge(edge);
+            let at = Place::Moving { from: x, to: y, connection };
+            edges.push(EdgeOrigin::Event { agent: id, event, at });
         }
     }
 
-    let template = tr.network.add_template(template);
+    let template = tr.add_template(template, TemplateOrigin::Agent(id), edges, Some(locations));
     AgentTemplate { template, poi: poi_location, moving, busy }
 }

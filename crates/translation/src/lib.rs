@@ -3,7 +3,9 @@
 //!
 //! Input comes from `pursue-semantics` (the resolved model, never syntax); output is a plain
 //! `pursue-tga` [`Network`] for the solver and the UPPAAL writer. [`stats`] gives the sizes the
-//! paper reports, and [`dump`] a readable text form for snapshot tests.
+//! paper reports, and [`dump`] a readable text form for snapshot tests. [`translate_with_origins`]
+//! also says which model construct each part of the network stands for ([`Origins`]), so that
+//! counterexamples and strategies can be explained in the model's terms (`pursue-explain`).
 //!
 //! The network is, per formula (2) of the paper: rule automata, then the state automaton, then
 //! one automaton per agent, then one per Execution, Reaction and Event-avoidance objective;
@@ -13,15 +15,20 @@
 mod agents;
 mod layout;
 mod objectives;
+mod origins;
 mod rules;
 mod stats;
 
-use pursue_semantics::model::{AgentId, EventId, Formula, Model};
+use pursue_semantics::model::{AgentId, EventId, Formula, Model, RuleId};
 use pursue_tga::names::Scope;
 use pursue_tga::{
     ChannelId, ClockId, Edge, Expr, Location, Network, Predicate, Template, TemplateId, VariableId,
 };
 
+pub use origins::{
+    ClockOrigin, EdgeOrigin, LocationOrigin, ObjectiveOrigin, ObjectiveStep, Origins, Place,
+    TemplateOrigin,
+};
 pub use stats::{ModelStats, NetworkStats, Stats, TemplateStats, stats};
 
 /// Which encoding to produce where the original tool and the paper's text disagree. Every
@@ -56,6 +63,12 @@ impl Profile {
 
 /// Translates `model` into a network of TGA with its objective.
 pub fn translate(model: &Model, profile: Profile) -> Network {
+    Translator::new(model, profile).run().0
+}
+
+/// Translates `model` as [`translate`] does (the same network), and says where each part of the
+/// network comes from.
+pub fn translate_with_origins(model: &Model, profile: Profile) -> (Network, Origins) {
     Translator::new(model, profile).run()
 }
 
@@ -85,6 +98,7 @@ pub(crate) struct Translator<'m> {
     pub(crate) width: i32,
     /// The agent templates, to build location predicates from.
     pub(crate) agent_templates: Vec<agents::AgentTemplate>,
+    pub(crate) origins: Origins,
 }
 
 impl<'m> Translator<'m> {
@@ -110,10 +124,11 @@ impl<'m> Translator<'m> {
             rule_guards: Vec::new(),
             width,
             agent_templates: Vec::new(),
+            origins: Origins::default(),
         }
     }
 
-    fn run(mut self) -> Network {
+    fn run(mut self) -> (Network, Origins) {
         let model = self.model;
         let rule_names: Vec<String> =
             model.rules.iter().map(|r| self.scope.claim(&r.name)).collect();
@@ -122,8 +137,9 @@ impl<'m> Translator<'m> {
         // Rule automata: the user's, then (paper) the r_e of Sect. 4.2.4 where it is not implied.
         let mut rule_automata = Vec::new();
         let channels = rules::EventChannels { start: &self.start, done: &self.done };
-        for (rule, name) in model.rules.iter().zip(&rule_names) {
-            rule_automata.push((name.clone(), rules::build(&rule.expr, &channels, self.profile)));
+        for (r, (rule, name)) in model.rules.iter().zip(&rule_names).enumerate() {
+            let automaton = rules::build(&rule.expr, &channels, self.profile);
+            rule_automata.push((name.clone(), automaton, TemplateOrigin::Rule(RuleId(r as u32))));
         }
         if self.profile == Profile::Paper {
             for (i, event) in model.events.iter().enumerate() {
@@ -134,13 +150,14 @@ impl<'m> Translator<'m> {
                 {
                     let expr = pursue_semantics::model::RuleExpr::Event(id);
                     let name = self.scope.claim(&format!("r_{}", event.name));
-                    rule_automata.push((name, rules::build(&expr, &channels, self.profile)));
+                    let automaton = rules::build(&expr, &channels, self.profile);
+                    rule_automata.push((name, automaton, TemplateOrigin::ImpliedRule(id)));
                 }
             }
         }
         self.rule_guards = vec![Vec::new(); self.network.channels.len()];
         let mut rule_templates = Vec::new();
-        for (name, automaton) in &rule_automata {
+        for (name, automaton, origin) in &rule_automata {
             let variable = {
                 let var_name = self.scope.claim(&format!("P{name}"));
                 let max = automaton.locations.saturating_sub(1) as i32;
@@ -153,14 +170,16 @@ impl<'m> Translator<'m> {
                     self.rule_guards[channel.index()].push((variable, values));
                 }
             }
-            rule_templates.push(self.rule_template(name, automaton, variable));
+            let (template, edges) = self.rule_template(name, automaton, variable, *origin);
+            rule_templates.push((template, *origin, edges));
         }
 
         // Agents' clocks and positions, then states.
         for a in model.agent_ids() {
             let name = &self.agent_names[a.index()];
             let clock = self.scope.claim(&format!("C{name}"));
-            self.agent_clock.push(self.network.add_clock(clock));
+            let clock = self.add_clock(clock, ClockOrigin::Agent(a));
+            self.agent_clock.push(clock);
         }
         let poi_count = model.pois.len() as i32;
         let lowest = -(poi_count * self.width + poi_count);
@@ -176,12 +195,12 @@ impl<'m> Translator<'m> {
             self.state_variable.push(id);
         }
 
-        for template in rule_templates {
-            self.network.add_template(template);
+        for (template, origin, edges) in rule_templates {
+            self.add_template(template, origin, edges, None);
         }
         if !model.states.is_empty() {
-            let template = self.state_template();
-            self.network.add_template(template);
+            let (template, edges) = self.state_template();
+            self.add_template(template, TemplateOrigin::States, edges, None);
         }
         for a in model.agent_ids() {
             let built = agents::build(&mut self, a);
@@ -189,7 +208,40 @@ impl<'m> Translator<'m> {
         }
         let objective = objectives::build(&mut self);
         self.network.objective = objective;
-        self.network
+        (self.network, self.origins)
+    }
+
+    /// Adds a template with the origins of its edges and (for agents) of its locations; other
+    /// templates' locations are [`LocationOrigin::Automaton`].
+    pub(crate) fn add_template(
+        &mut self,
+        template: Template,
+        origin: TemplateOrigin,
+        edges: Vec<EdgeOrigin>,
+        locations: Option<Vec<LocationOrigin>>,
+    ) -> TemplateId {
+        debug_assert_eq!(template.edges.len(), edges.len(), "one origin per edge");
+        let locations =
+            locations.unwrap_or_else(|| vec![LocationOrigin::Automaton; template.locations.len()]);
+        debug_assert_eq!(template.locations.len(), locations.len(), "one origin per location");
+        self.origins.templates.push(origin);
+        self.origins.edges.push(edges);
+        self.origins.locations.push(locations);
+        self.network.add_template(template)
+    }
+
+    pub(crate) fn add_clock(&mut self, name: String, origin: ClockOrigin) -> ClockId {
+        self.origins.clocks.push(origin);
+        self.network.add_clock(name)
+    }
+
+    /// The event whose start (`false`) or end (`true`) `channel` is, if it is an event's.
+    fn channel_event(&self, channel: ChannelId) -> Option<(EventId, bool)> {
+        if let Some(i) = self.start.iter().position(|&c| c == channel) {
+            return Some((EventId(i as u32), false));
+        }
+        let i = self.done.iter().position(|&c| c == Some(channel))?;
+        Some((EventId(i as u32), true))
     }
 
     fn declare_channels(&mut self) {
@@ -218,8 +270,10 @@ impl<'m> Translator<'m> {
         name: &str,
         automaton: &rules::RuleAutomaton,
         variable: VariableId,
-    ) -> Template {
+        origin: TemplateOrigin,
+    ) -> (Template, Vec<EdgeOrigin>) {
         let mut template = Template::new(name);
+        let mut origins = Vec::new();
         for q in 0..automaton.locations {
             template.add_location(Location::new(format!("q{q}")));
         }
@@ -232,15 +286,20 @@ impl<'m> Translator<'m> {
             .receive(channel)
             .assign(variable, Expr::int(target as i32));
             template.add_edge(edge);
+            let (event, end) = self
+                .channel_event(channel)
+                .expect("rule automata only listen to the event channels they were built from");
+            origins.push(EdgeOrigin::RuleStep { rule: origin, event, end });
         }
-        template
+        (template, origins)
     }
 
     /// The state automaton of Sect. 4.2.5: one location, one self-loop per `true_if`/`false_if`
     /// event. The paper updates on the end of a durable event, the original on its start.
-    fn state_template(&mut self) -> Template {
+    fn state_template(&mut self) -> (Template, Vec<EdgeOrigin>) {
         let name = self.scope.claim("states");
         let mut template = Template::new(name);
+        let mut origins = Vec::new();
         let base = template.add_location(Location::new("base").at(0, 0));
         for (s, state) in self.model.states.iter().enumerate() {
             let variable = self.state_variable[s];
@@ -256,9 +315,14 @@ impl<'m> Translator<'m> {
                         .receive(effect_channel)
                         .assign(variable, Expr::int(value)),
                 );
+                origins.push(EdgeOrigin::StateChange {
+                    state: pursue_semantics::model::StateId(s as u32),
+                    event,
+                    value: value == 1,
+                });
             }
         }
-        template
+        (template, origins)
     }
 
     /// The channel on which an event takes effect: its end if durable, else its start.

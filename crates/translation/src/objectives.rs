@@ -6,13 +6,15 @@
 //! a controller that stops the clock. The original profile keeps the original tool's `obj`
 //! and `reachObj` automata as they were.
 
-use pursue_semantics::model::{AgentId, EventId, ObjectiveKind};
+use pursue_semantics::model::{AgentId, EventId, ObjectiveId, ObjectiveKind};
 use pursue_tga::{
-    ClockConstraint, Edge, Location, LocationId, Objective, Predicate, Relation, Template,
+    ClockConstraint, ClockId, Edge, Location, LocationId, Objective, Predicate, Relation, Template,
     TemplateId, UpperBound,
 };
 
-use crate::{Profile, Translator};
+use crate::{
+    ClockOrigin, EdgeOrigin, ObjectiveOrigin, ObjectiveStep, Profile, TemplateOrigin, Translator,
+};
 
 pub(crate) fn build(tr: &mut Translator<'_>) -> Objective {
     let model = tr.model;
@@ -23,33 +25,80 @@ pub(crate) fn build(tr: &mut Translator<'_>) -> Objective {
         column += 1;
         (column - 1) * 180
     };
-    for objective in &model.objectives {
-        match &objective.kind {
+    for (o, objective) in model.objectives.iter().enumerate() {
+        let o = ObjectiveId(o as u32);
+        let origin = match &objective.kind {
             ObjectiveKind::ExecuteAfter { event, after } => {
-                let (template, win) = execute_after(tr, *event, *after, next_column());
-                goal.push(tr.at(template, win));
+                let (template, clock, win) = execute_after(tr, o, *event, *after, next_column());
+                let achieved = tr.at(template, win);
+                goal.push(achieved.clone());
+                ObjectiveOrigin {
+                    template: Some(template),
+                    clock,
+                    violated: None,
+                    achieved: Some(achieved),
+                }
             }
             ObjectiveKind::ExecuteWithin { event, within } => {
-                let (template, win, late) = execute_within(tr, *event, *within, next_column());
-                goal.push(tr.at(template, win));
+                let (template, clock, win, late) =
+                    execute_within(tr, o, *event, *within, next_column());
+                let achieved = tr.at(template, win);
+                goal.push(achieved.clone());
                 // The goal is out of reach once `late`; saying so lets a solver stop early.
-                safe.push(!tr.at(template, late));
+                let violated = tr.at(template, late);
+                safe.push(!violated.clone());
+                ObjectiveOrigin {
+                    template: Some(template),
+                    clock: Some(clock),
+                    violated: Some(violated),
+                    achieved: Some(achieved),
+                }
             }
             ObjectiveKind::Reaction { trigger, response, within } => {
-                let (template, lose) = reaction(tr, *trigger, *response, *within, next_column());
-                safe.push(!tr.at(template, lose));
+                let (template, clock, lose) =
+                    reaction(tr, o, *trigger, *response, *within, next_column());
+                let violated = tr.at(template, lose);
+                safe.push(!violated.clone());
+                ObjectiveOrigin {
+                    template: Some(template),
+                    clock: Some(clock),
+                    violated: Some(violated),
+                    achieved: None,
+                }
             }
             ObjectiveKind::AvoidEvent { event } => {
-                let (template, lose) = avoid_event(tr, *event, next_column());
-                safe.push(!tr.at(template, lose));
+                let (template, lose) = avoid_event(tr, o, *event, next_column());
+                let violated = tr.at(template, lose);
+                safe.push(!violated.clone());
+                ObjectiveOrigin {
+                    template: Some(template),
+                    clock: None,
+                    violated: Some(violated),
+                    achieved: None,
+                }
             }
             ObjectiveKind::AvoidState { condition } => {
-                safe.push(!Predicate::Expr(tr.formula(condition)));
+                let violated = Predicate::Expr(tr.formula(condition));
+                safe.push(!violated.clone());
+                ObjectiveOrigin {
+                    template: None,
+                    clock: None,
+                    violated: Some(violated),
+                    achieved: None,
+                }
             }
             ObjectiveKind::NeverWith { first, second } => {
-                safe.push(!together(tr, *first, *second));
+                let violated = together(tr, *first, *second);
+                safe.push(!violated.clone());
+                ObjectiveOrigin {
+                    template: None,
+                    clock: None,
+                    violated: Some(violated),
+                    achieved: None,
+                }
             }
-        }
+        };
+        tr.origins.objectives.push(origin);
     }
     Objective { safe: Predicate::and(safe), goal: (!goal.is_empty()).then(|| Predicate::and(goal)) }
 }
@@ -62,19 +111,24 @@ fn place(location: Location, x: i32, y: i32) -> Location {
 /// start of the play.
 fn execute_after(
     tr: &mut Translator<'_>,
+    objective: ObjectiveId,
     event: EventId,
     after: u32,
     x: i32,
-) -> (TemplateId, LocationId) {
+) -> (TemplateId, Option<ClockId>, LocationId) {
     let name = tr.scope.claim("reachObj");
     let channel = tr.effect_channel(event);
     let mut template = Template::new(name);
+    let mut edges = Vec::new();
+    let step = |step| EdgeOrigin::Objective { objective, step };
     let after = after as i32;
+    let mut objective_clock = None;
     let unlocked = match (tr.profile, after) {
         (Profile::Paper, 0) => template.add_location(place(Location::new("unlocked"), x, 0)),
         (profile, _) => {
             let clock_name = tr.scope.claim("Creach");
-            let clock = tr.network.add_clock(clock_name);
+            let clock = tr.add_clock(clock_name, ClockOrigin::Objective(objective));
+            objective_clock = Some(clock);
             let initial = template.add_location(place(Location::new("initial_location"), x, 0));
             let unlocked = template.add_location(place(Location::new("unlocked"), x, 120));
             // The original tool writes `Creach > n` even where the paper writes `C_o >= n`.
@@ -83,25 +137,29 @@ fn execute_after(
                 Edge::new(initial, unlocked, true)
                     .when_clock(ClockConstraint::simple(clock, relation, after)),
             );
+            edges.push(step(ObjectiveStep::Unlocked));
             unlocked
         }
     };
     let win = template.add_location(place(Location::new("win"), x, 240));
     template.add_edge(Edge::new(unlocked, win, true).receive(channel));
-    (tr.network.add_template(template), win)
+    edges.push(step(ObjectiveStep::Achieved));
+    let template = tr.add_template(template, TemplateOrigin::Objective(objective), edges, None);
+    (template, objective_clock, win)
 }
 
 /// `do e within n`: AF≤n e (Fig. 11). UPPAAL forbids a clock guard on the receiving edge, so
 /// the deadline is an uncontrollable move to `late` once `C > n`.
 fn execute_within(
     tr: &mut Translator<'_>,
+    objective: ObjectiveId,
     event: EventId,
     within: u32,
     x: i32,
-) -> (TemplateId, LocationId, LocationId) {
+) -> (TemplateId, ClockId, LocationId, LocationId) {
     let name = tr.scope.claim("reachObj");
     let clock_name = tr.scope.claim("Creach");
-    let clock = tr.network.add_clock(clock_name);
+    let clock = tr.add_clock(clock_name, ClockOrigin::Objective(objective));
     let channel = tr.effect_channel(event);
     let mut template = Template::new(name);
     let initial = template.add_location(place(Location::new("initial_location"), x, 0));
@@ -113,20 +171,25 @@ fn execute_within(
         Relation::Gt,
         within as i32,
     )));
-    (tr.network.add_template(template), win, late)
+    let edges = [ObjectiveStep::Achieved, ObjectiveStep::Late]
+        .map(|step| EdgeOrigin::Objective { objective, step })
+        .to_vec();
+    let template = tr.add_template(template, TemplateOrigin::Objective(objective), edges, None);
+    (template, clock, win, late)
 }
 
 /// `if e1 then e2 within n` (Fig. 12).
 fn reaction(
     tr: &mut Translator<'_>,
+    objective: ObjectiveId,
     trigger: EventId,
     response: EventId,
     within: u32,
     x: i32,
-) -> (TemplateId, LocationId) {
+) -> (TemplateId, ClockId, LocationId) {
     let name = tr.scope.claim("obj");
     let clock_name = tr.scope.claim("Cobj");
-    let clock = tr.network.add_clock(clock_name);
+    let clock = tr.add_clock(clock_name, ClockOrigin::Objective(objective));
     let (trigger, response) = (tr.effect_channel(trigger), tr.effect_channel(response));
     let within = within as i32;
     let mut template = Template::new(name);
@@ -150,18 +213,29 @@ fn reaction(
         // invariant stops time instead (docs/semantics.md, "Time-locks").
         Profile::Original => Edge::new(at_risk, lose, true),
     });
-    (tr.network.add_template(template), lose)
+    let edges = [ObjectiveStep::Triggered, ObjectiveStep::Responded, ObjectiveStep::DeadlineMissed]
+        .map(|step| EdgeOrigin::Objective { objective, step })
+        .to_vec();
+    let template = tr.add_template(template, TemplateOrigin::Objective(objective), edges, None);
+    (template, clock, lose)
 }
 
 /// `avoid e` (Fig. 13).
-fn avoid_event(tr: &mut Translator<'_>, event: EventId, x: i32) -> (TemplateId, LocationId) {
+fn avoid_event(
+    tr: &mut Translator<'_>,
+    objective: ObjectiveId,
+    event: EventId,
+    x: i32,
+) -> (TemplateId, LocationId) {
     let name = tr.scope.claim("obj");
     let channel = tr.effect_channel(event);
     let mut template = Template::new(name);
     let idle = template.add_location(place(Location::new("idle"), x, 0));
     let lose = template.add_location(place(Location::new("lose"), x, 120));
     template.add_edge(Edge::new(idle, lose, true).receive(channel));
-    (tr.network.add_template(template), lose)
+    let edges = vec![EdgeOrigin::Objective { objective, step: ObjectiveStep::Happened }];
+    let template = tr.add_template(template, TemplateOrigin::Objective(objective), edges, None);
+    (template, lose)
 }
 
 /// ℓ(a) ≈ ℓ(b): both in the same POI (idle or busy with a durable event there), or moving
