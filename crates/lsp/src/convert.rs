@@ -312,20 +312,32 @@ pub(crate) fn verdict_diagnostic(
             format!("strategy exists: {strategy_states} states, {strategy_rules} rules"),
             Vec::new(),
         ),
-        // Explanations (a later issue) will name the smallest conflicting set of objectives
-        // and add the counterexample's steps here; until then every objective is listed.
-        SolveOutcome::Unfeasible { .. } => (
-            lsp::DiagnosticSeverity::ERROR,
-            "no strategy: the controllable agents cannot guarantee the objectives".to_owned(),
-            report
-                .objectives
+        SolveOutcome::Unfeasible { explanation, .. } => {
+            let mut message =
+                "no strategy: the controllable agents cannot guarantee the objectives".to_owned();
+            if !explanation.violation.is_empty() {
+                message.push_str(&format!("; for example, {}", explanation.violation));
+            }
+            if report.objectives.len() > 1 && !explanation.conflict.is_empty() {
+                let partial = if explanation.conflict_partial { " (search cut short)" } else { "" };
+                let names: Vec<&str> =
+                    explanation.conflict.iter().map(|c| c.message.as_str()).collect();
+                message.push_str(&format!(
+                    "; the smallest conflicting set{partial}: {}",
+                    names.join(", ")
+                ));
+            }
+            let related = explanation
+                .steps
                 .iter()
-                .map(|objective| lsp::DiagnosticRelatedInformation {
-                    location: lsp::Location::new(uri.clone(), range(document, *objective)),
-                    message: "an objective of the game".to_owned(),
+                .chain(&explanation.conflict)
+                .map(|place| lsp::DiagnosticRelatedInformation {
+                    location: lsp::Location::new(uri.clone(), range(document, place.range)),
+                    message: place.message.clone(),
                 })
-                .collect(),
-        ),
+                .collect();
+            (lsp::DiagnosticSeverity::ERROR, message, related)
+        }
         SolveOutcome::Undecided(reason) => {
             let hint = match reason {
                 UnknownReason::Timeout => "; raise `pursue.solver.timeoutSeconds` to go on",

@@ -12,8 +12,10 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::Duration;
 
+use pursue_explain::{ExplainOptions, Explanation};
 use pursue_ide::TextRange;
-use pursue_solver::{CancellationToken, Progress, Query, SolveOptions, UnknownReason, Verdict};
+use pursue_semantics::model::{Model, Span};
+use pursue_solver::{CancellationToken, Progress, UnknownReason, Verdict};
 use pursue_translation::Profile;
 use tower_lsp_server::lsp_types::Uri;
 
@@ -41,12 +43,35 @@ pub enum SolveOutcome {
     Unfeasible {
         explored_states: usize,
         elapsed: Duration,
+        explanation: Unfeasibility,
     },
     Undecided(UnknownReason),
     /// The text has errors, so there is no model to solve.
     HasErrors,
     /// The solver refused the network (an unsupported construct) or failed.
     Failed(String),
+}
+
+/// Why a model is unfeasible, in the model's terms (see `pursue-explain`), ready to show.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Unfeasibility {
+    /// The broken objective and how (`the deadline of ... passed ...`); empty when unknown.
+    pub violation: String,
+    /// Each move of the counterexample play at its main declaration, then the violation.
+    pub steps: Vec<Related>,
+    /// The smallest set of objectives that is already unfeasible.
+    pub conflict: Vec<Related>,
+    /// The conflict search ran out of budget: `conflict` is the smallest set found.
+    pub conflict_partial: bool,
+    /// The explanation as `pursue solve` prints it.
+    pub text: String,
+}
+
+/// A place in the solved text with what happens there.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Related {
+    pub range: TextRange,
+    pub message: String,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -81,46 +106,91 @@ pub fn solve_text(
         SemanticsProfile::Paper => Profile::Paper,
         SemanticsProfile::Original => Profile::Original,
     };
-    let network = pursue_translation::translate(&model, profile);
-    let query = Query::of_network(&network);
     let settings = &request.settings;
-    let options = SolveOptions {
+    let options = ExplainOptions {
         cancellation: Some(cancellation),
-        progress: Some(progress),
         // 0 means no limit, as in the client's settings page.
         time_limit: (settings.timeout_seconds > 0)
             .then(|| Duration::from_secs(u64::from(settings.timeout_seconds))),
         memory_limit_bytes: (settings.max_memory_mib > 0)
             .then(|| u64::from(settings.max_memory_mib).saturating_mul(1 << 20)),
-        full_propagation: false,
-        time_locks_are_safe: false,
+        ..ExplainOptions::default()
     };
-    let outcome = match pursue_solver::solve(&network, &query, options) {
-        Err(error) => SolveOutcome::Failed(error.to_string()),
-        Ok(solution) => {
-            let statistics = solution.statistics;
-            match (solution.verdict, &solution.strategy) {
-                (Verdict::Feasible, strategy) => {
-                    let (strategy_states, strategy_rules) =
-                        strategy.as_ref().map_or((0, 0), |s| s.size());
-                    let text = strategy.as_ref().map_or_else(String::new, |s| s.to_text(&network));
-                    SolveOutcome::Feasible {
-                        strategy_states,
-                        strategy_rules,
+    let outcome =
+        match pursue_explain::explain_with_progress(&model, profile, &options, Some(progress)) {
+            Err(error) => SolveOutcome::Failed(error.to_string()),
+            Ok(explanation) => {
+                let statistics = explanation.solution.statistics;
+                let network = &explanation.network;
+                match (explanation.verdict(), &explanation.solution.strategy) {
+                    (Verdict::Feasible, strategy) => {
+                        let (strategy_states, strategy_rules) =
+                            strategy.as_ref().map_or((0, 0), |s| s.size());
+                        let text =
+                            strategy.as_ref().map_or_else(String::new, |s| s.to_text(network));
+                        SolveOutcome::Feasible {
+                            strategy_states,
+                            strategy_rules,
+                            explored_states: statistics.explored_states,
+                            elapsed: statistics.elapsed,
+                            strategy: format!(
+                                "{}\n\n{}\n{text}",
+                                explanation.query.to_uppaal(network),
+                                explanation.render_human(&model, &request.text)
+                            ),
+                        }
+                    }
+                    (Verdict::Unfeasible, _) => SolveOutcome::Unfeasible {
                         explored_states: statistics.explored_states,
                         elapsed: statistics.elapsed,
-                        strategy: format!("{}\n\n{text}", query.to_uppaal(&network)),
-                    }
+                        explanation: unfeasibility(&model, &request.text, &explanation),
+                    },
+                    (Verdict::Unknown(reason), _) => SolveOutcome::Undecided(reason),
                 }
-                (Verdict::Unfeasible, _) => SolveOutcome::Unfeasible {
-                    explored_states: statistics.explored_states,
-                    elapsed: statistics.elapsed,
-                },
-                (Verdict::Unknown(reason), _) => SolveOutcome::Undecided(reason),
             }
-        }
-    };
+        };
     SolveReport { outcome, objectives }
+}
+
+fn span_range(span: Span) -> TextRange {
+    TextRange::new(span.start.into(), span.end.into())
+}
+
+fn unfeasibility(model: &Model, text: &str, explanation: &Explanation) -> Unfeasibility {
+    let mut steps = Vec::new();
+    let mut violation = String::new();
+    if let Some(play) = &explanation.counterexample {
+        for (number, step) in play.steps.iter().enumerate() {
+            let Some(source) = step.source() else { continue };
+            let player = if step.controllable { "controller" } else { "environment" };
+            let who = step.agent_name.as_deref().map_or(String::new(), |name| format!("{name} "));
+            steps.push(Related {
+                range: span_range(source.span),
+                message: format!(
+                    "{}. at {}: {who}{} ({player})",
+                    number + 1,
+                    step.time,
+                    step.action
+                ),
+            });
+        }
+        violation = play.violation.message.clone();
+        if let Some(source) = play.violation.sources.first() {
+            steps.push(Related { range: span_range(source.span), message: violation.clone() });
+        }
+    }
+    let conflict = explanation
+        .conflict_sources(model)
+        .into_iter()
+        .map(|source| Related { range: span_range(source.span), message: source.label })
+        .collect();
+    Unfeasibility {
+        violation,
+        steps,
+        conflict,
+        conflict_partial: explanation.conflict.as_ref().is_some_and(|c| !c.complete),
+        text: explanation.render_human(model, text),
+    }
 }
 
 /// A job as the driver runs it.
@@ -355,8 +425,8 @@ pub(crate) fn objective_line(text: &str) -> u32 {
         .unwrap_or(0)
 }
 
-/// The text `pursue.showCounterexample` answers with. Counterexamples come with explanations
-/// (a later issue); until then this says so rather than invent one.
+/// The text `pursue.showCounterexample` answers with: the counterexample play and the smallest
+/// conflicting set of objectives, as `pursue solve` prints them.
 pub(crate) fn counterexample_text(text: &str, report: &SolveReport) -> String {
     let mut out = String::from(
         "The model is unfeasible: the controllable agents cannot guarantee the objectives\n",
@@ -365,10 +435,10 @@ pub(crate) fn counterexample_text(text: &str, report: &SolveReport) -> String {
         let objective = text.get(std::ops::Range::<usize>::from(*range)).unwrap_or_default();
         out.push_str(&format!("  - {}\n", objective.trim()));
     }
-    out.push_str(
-        "\nA counterexample (the environment's winning play) and the smallest conflicting set \
-         of objectives are not available yet.\n",
-    );
+    if let SolveOutcome::Unfeasible { explanation, .. } = &report.outcome {
+        out.push('\n');
+        out.push_str(&explanation.text);
+    }
     out
 }
 
@@ -430,8 +500,11 @@ mod tests {
         let late = report(SolveOutcome::Undecided(UnknownReason::Cancelled));
         assert_eq!(jobs.finish(&uri(), first.generation, Some(2), late), Ending::Superseded);
         check(&jobs, 2, false, expect!["solving… -> nothing"]);
-        let unfeasible =
-            report(SolveOutcome::Unfeasible { explored_states: 3, elapsed: Duration::ZERO });
+        let unfeasible = report(SolveOutcome::Unfeasible {
+            explored_states: 3,
+            elapsed: Duration::ZERO,
+            explanation: Unfeasibility::default(),
+        });
         assert_eq!(jobs.finish(&uri(), second.generation, Some(2), unfeasible), Ending::Kept);
         check(
             &jobs,
@@ -487,6 +560,53 @@ mod tests {
         assert_eq!(objective_line("poi a\n\n  objective: do e\nreach_objective: do f\n"), 2);
         assert_eq!(objective_line("poi a\nreach_objective: do f\n"), 1);
         assert_eq!(objective_line("poi a\n"), 0);
+    }
+
+    #[test]
+    fn the_real_solve_explains_an_unfeasible_model_in_its_source() {
+        let text = "poi dock, shelf
+connect dock and shelf distance 9
+event fetch location shelf
+event ring location dock
+agent robot controllable mobile 1 location dock can_do fetch
+agent bell location dock can_do ring
+objective: do fetch
+objective: if ring then fetch within 3
+";
+        let request = SolveRequest { text: text.into(), settings: SolverSettings::default() };
+        let solved = solve_text(&request, CancellationToken::new(), &mut |_| {});
+        let SolveOutcome::Unfeasible { explanation, .. } = &solved.outcome else {
+            panic!("{solved:?}")
+        };
+        let places = |related: &[Related]| -> Vec<String> {
+            related
+                .iter()
+                .map(|r| {
+                    format!("{} @ {}", r.message, &text[std::ops::Range::<usize>::from(r.range)])
+                })
+                .collect()
+        };
+        check_places(
+            &places(&explanation.steps),
+            &places(&explanation.conflict),
+            expect![[r#"
+                steps:
+                1. at 1.5: robot moves from dock to shelf (controller) @ connect dock and shelf distance 9
+                2. at 1.5: bell does ring at dock (environment) @ ring
+                3. at 5: the deadline of `if ring then fetch within 3` passes (environment) @ if ring then fetch within 3
+                the deadline of `if ring then fetch within 3` passed: fetch did not follow ring (at 1.5) by 4.5 (the play ends at 5) @ if ring then fetch within 3
+                conflict:
+                objective if ring then fetch within 3 @ if ring then fetch within 3
+            "#]],
+        );
+    }
+
+    fn check_places(steps: &[String], conflict: &[String], expect: Expect) {
+        expect.assert_eq(&format!(
+            "steps:\n{}\nconflict:\n{}\n",
+            steps.join("\n"),
+            conflict.join("\n")
+        ));
     }
 
     #[test]

@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use expect_test::{Expect, expect};
 use pursue_ide::{TextRange, TextSize};
-use pursue_lsp::solving::{SolveOutcome, SolveReport, SolveRequest};
+use pursue_lsp::solving::{Related, SolveOutcome, SolveReport, SolveRequest, Unfeasibility};
 use pursue_solver::{CancellationToken, Progress, UnknownReason};
 use serde_json::{Value, json};
 use tokio::io::{
@@ -783,8 +783,30 @@ fn fake_solver() -> pursue_lsp::Service {
             let start = TextSize::try_from(start).expect("a small text");
             let objective = TextRange::at(start, TextSize::from(20));
             if request.text.contains("unfeasible") {
-                let outcome =
-                    SolveOutcome::Unfeasible { explored_states: 5, elapsed: Duration::ZERO };
+                let agent = request.text.find("agent robot").unwrap_or(0);
+                let agent = TextRange::at(TextSize::try_from(agent).expect("small"), 11.into());
+                let explanation = Unfeasibility {
+                    violation: "`do deliver within 20` was not done within 20".to_owned(),
+                    steps: vec![
+                        Related {
+                            range: agent,
+                            message: "1. at 1.5: robot moves from dock to office (controller)"
+                                .to_owned(),
+                        },
+                        Related {
+                            range: objective,
+                            message: "`do deliver within 20` was not done within 20".to_owned(),
+                        },
+                    ],
+                    conflict: Vec::new(),
+                    conflict_partial: false,
+                    text: "counterexample ...\n".to_owned(),
+                };
+                let outcome = SolveOutcome::Unfeasible {
+                    explored_states: 5,
+                    elapsed: Duration::ZERO,
+                    explanation,
+                };
                 return SolveReport { outcome, objectives: vec![objective] };
             }
             SolveReport {
@@ -1033,45 +1055,61 @@ async fn an_unfeasible_verdict_is_an_error_on_the_objectives() {
     check(
         &client.verdict(1).await,
         expect![[r#"
-        {
-          "code": "verdict",
-          "message": "no strategy: the controllable agents cannot guarantee the objectives",
-          "range": {
-            "end": {
-              "character": 31,
-              "line": 4
-            },
-            "start": {
-              "character": 11,
-              "line": 4
-            }
-          },
-          "relatedInformation": [
             {
-              "location": {
-                "range": {
-                  "end": {
-                    "character": 31,
-                    "line": 4
-                  },
-                  "start": {
-                    "character": 11,
-                    "line": 4
-                  }
+              "code": "verdict",
+              "message": "no strategy: the controllable agents cannot guarantee the objectives; for example, `do deliver within 20` was not done within 20",
+              "range": {
+                "end": {
+                  "character": 31,
+                  "line": 4
                 },
-                "uri": "file:///model.pml"
+                "start": {
+                  "character": 11,
+                  "line": 4
+                }
               },
-              "message": "an objective of the game"
-            }
-          ],
-          "severity": 1,
-          "source": "pursue-solver"
-        }"#]],
+              "relatedInformation": [
+                {
+                  "location": {
+                    "range": {
+                      "end": {
+                        "character": 11,
+                        "line": 3
+                      },
+                      "start": {
+                        "character": 0,
+                        "line": 3
+                      }
+                    },
+                    "uri": "file:///model.pml"
+                  },
+                  "message": "1. at 1.5: robot moves from dock to office (controller)"
+                },
+                {
+                  "location": {
+                    "range": {
+                      "end": {
+                        "character": 31,
+                        "line": 4
+                      },
+                      "start": {
+                        "character": 11,
+                        "line": 4
+                      }
+                    },
+                    "uri": "file:///model.pml"
+                  },
+                  "message": "`do deliver within 20` was not done within 20"
+                }
+              ],
+              "severity": 1,
+              "source": "pursue-solver"
+            }"#]],
     );
     check(
         &client.command("pursue.showCounterexample").await,
         expect![[
-            r#""The model is unfeasible: the controllable agents cannot guarantee the objectives\n  - do deliver within 20\n\nA counterexample (the environment's winning play) and the smallest conflicting set of objectives are not available yet.\n""#
+            r#""The model is unfeasible: the controllable agents cannot guarantee the objectives\n  - do deliver within 20\n\ncounterexample ...\n""#
         ]],
     );
     assert_eq!(

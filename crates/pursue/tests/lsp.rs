@@ -230,6 +230,17 @@ fn malformed_messages_are_skipped_and_the_server_goes_on() {
     assert_eq!(server.wait_for_exit(Duration::from_secs(5)), Some(0));
 }
 
+/// A model no build of the solver decides within a minute: catch the thief with three thieves
+/// (`pursue generate`, docs/performance.md).
+fn long_model() -> String {
+    let output = Command::new(env!("CARGO_BIN_EXE_pursue"))
+        .args(["generate", "catch-the-thief", "--thieves", "3", "--fast"])
+        .output()
+        .expect("pursue generate runs");
+    assert!(output.status.success(), "{output:?}");
+    String::from_utf8(output.stdout).expect("the model is text")
+}
+
 fn example(name: &str) -> String {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
@@ -294,30 +305,77 @@ fn a_save_solves_the_model_and_shows_the_verdict() {
     assert_eq!(server.lens_title(), "not solved yet · save to solve");
     server.save();
     assert_eq!(server.status(), "solving: model.pml");
-    assert_eq!(server.status(), "feasible: 99 states · 200 rules");
+    assert_eq!(server.status(), "feasible: 69 states · 136 rules");
     let title = server.lens_title();
-    assert!(title.starts_with("strategy exists · 99 states · 200 rules · "), "{title}");
+    assert!(title.starts_with("strategy exists · 69 states · 136 rules · "), "{title}");
     assert!(title.ends_with(" ms"), "{title}");
     let verdict = server.verdict();
     assert_eq!(verdict["severity"], 3, "{verdict}");
     assert_eq!(verdict["source"], "pursue-solver");
-    assert_eq!(verdict["message"], "strategy exists: 99 states, 200 rules");
+    assert_eq!(verdict["message"], "strategy exists: 69 states, 136 rules");
     let arguments = json!({ "command": "pursue.showStrategy", "arguments": [URI] });
     let strategy = server.request("workspace/executeCommand", arguments);
     let strategy = strategy["result"].as_str().expect("the strategy as text");
-    assert!(strategy.starts_with("control: A<> reachObj.win\n\nStrategy to win:\n"), "{strategy}");
+    let summary = "control: A<> reachObj.win\n\nfirst decisions in the initial state:\n";
+    assert!(strategy.starts_with(summary), "{strategy}");
+    assert!(strategy.contains("\nStrategy to win:\n"), "{strategy}");
     server.shut_down();
 }
 
-/// ecobot.pml takes the solver (debug build) well over 20 s, so the solve is still running
-/// when the edit comes.
+#[test]
+fn an_unfeasible_save_explains_itself_in_the_source() {
+    let mut server = Server::start();
+    server.initialize();
+    let text = "poi dock, shelf
+connect dock and shelf distance 9
+event fetch location shelf
+event ring location dock
+agent robot controllable mobile 1 location dock can_do fetch
+agent bell location dock can_do ring
+objective: do fetch
+objective: if ring then fetch within 3
+";
+    let document = json!({ "uri": URI, "languageId": "pursue", "version": 1, "text": text });
+    server.notify("textDocument/didOpen", json!({ "textDocument": document }));
+    server.save();
+    assert_eq!(server.status(), "solving: model.pml");
+    assert_eq!(server.status(), "unfeasible: ");
+    assert_eq!(server.lens_title(), "unfeasible · show counterexample");
+    let verdict = server.verdict();
+    assert_eq!(verdict["severity"], 1, "{verdict}");
+    let related: Vec<String> = verdict["relatedInformation"]
+        .as_array()
+        .map(|places| {
+            places
+                .iter()
+                .map(|p| format!("{}: {}", p["location"]["range"]["start"]["line"], p["message"]))
+                .collect()
+        })
+        .unwrap_or_default();
+    expect_test::expect![[r#"
+        "no strategy: the controllable agents cannot guarantee the objectives; for example, the deadline of `if ring then fetch within 3` passed: fetch did not follow ring (at 1.5) by 4.5 (the play ends at 5); the smallest conflicting set: objective if ring then fetch within 3"
+        1: "1. at 1.5: robot moves from dock to shelf (controller)"
+        3: "2. at 1.5: bell does ring at dock (environment)"
+        7: "3. at 5: the deadline of `if ring then fetch within 3` passes (environment)"
+        7: "the deadline of `if ring then fetch within 3` passed: fetch did not follow ring (at 1.5) by 4.5 (the play ends at 5)"
+        7: "objective if ring then fetch within 3"
+    "#]].assert_eq(&format!("{}\n{}\n", verdict["message"], related.join("\n")));
+    let arguments = json!({ "command": "pursue.showCounterexample", "arguments": [URI] });
+    let shown = server.request("workspace/executeCommand", arguments);
+    let shown = shown["result"].as_str().expect("the counterexample as text");
+    assert!(shown.contains("the environment wins whatever the controller does"), "{shown}");
+    server.shut_down();
+}
+
+/// The long model keeps the solver busy for minutes, so the solve is still running when the
+/// edit comes.
 #[test]
 fn an_edit_cancels_a_long_solve_and_the_next_save_solves_the_new_text() {
     let mut server = Server::start();
     let capabilities = json!({ "window": { "workDoneProgress": true } });
     server.initialize_with(capabilities, json!({ "solver": { "timeoutSeconds": 600 } }));
     let document =
-        json!({ "uri": URI, "languageId": "pursue", "version": 1, "text": example("ecobot.pml") });
+        json!({ "uri": URI, "languageId": "pursue", "version": 1, "text": long_model() });
     server.notify("textDocument/didOpen", json!({ "textDocument": document }));
     server.save();
     assert_eq!(server.status(), "solving: model.pml");
@@ -342,7 +400,7 @@ fn an_edit_cancels_a_long_solve_and_the_next_save_solves_the_new_text() {
     assert!(started.elapsed() < Duration::from_secs(5), "{:?}", started.elapsed());
     server.save();
     assert_eq!(server.status(), "solving: model.pml");
-    assert_eq!(server.status(), "feasible: 99 states · 200 rules");
+    assert_eq!(server.status(), "feasible: 69 states · 136 rules");
     assert!(server.lens_title().starts_with("strategy exists"));
     server.shut_down();
 }
@@ -352,7 +410,7 @@ fn a_solve_over_its_budget_is_undecided() {
     let mut server = Server::start();
     server.initialize_with(json!({}), json!({ "solver": { "timeoutSeconds": 1 } }));
     let document =
-        json!({ "uri": URI, "languageId": "pursue", "version": 1, "text": example("ecobot.pml") });
+        json!({ "uri": URI, "languageId": "pursue", "version": 1, "text": long_model() });
     server.notify("textDocument/didOpen", json!({ "textDocument": document }));
     server.save();
     assert_eq!(server.status(), "solving: model.pml");
