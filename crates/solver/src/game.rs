@@ -503,6 +503,13 @@ impl Game<'_> {
     }
 
     fn evaluate_reachability(&mut self, id: StateId) -> bool {
+        // Nothing wins here yet and no successor has winning points: W stays empty.
+        let state = &self.states[id];
+        if state.decided.is_empty()
+            && state.successors.iter().flatten().all(|&(_, t)| self.states[t].decided.is_empty())
+        {
+            return false;
+        }
         self.fix(id);
         let dim = self.product.dim;
         let state = &self.states[id];
@@ -554,6 +561,16 @@ impl Game<'_> {
     }
 
     fn evaluate_safety(&mut self, id: StateId) -> bool {
+        // Without a bad point of its own and with no losing point in any successor, the
+        // controller can always wait until one of its moves is enabled (each leads to a state
+        // that is not losing), until a time-lock where nobody may move, or forever: L stays
+        // empty.
+        let state = &self.states[id];
+        if state.bad.is_empty()
+            && state.successors.iter().flatten().all(|&(_, t)| self.states[t].decided.is_empty())
+        {
+            return false;
+        }
         self.fix(id);
         let state = &self.states[id];
         let zone = &state.zone;
