@@ -11,7 +11,7 @@ use pursue_zones::{Bound, Dbm, Federation};
 use crate::Query;
 use crate::explore::{DiscreteState, Move};
 use crate::game::{Game, Kind, StateId};
-use crate::simulate::{Concrete, Overflow, Rational, Semantics, Step, delayed};
+use crate::simulate::{Concrete, Overflow, Rational, Semantics, Step, delayed, gcd};
 use crate::strategy::{move_text, state_text};
 
 /// A finite play that starts in the initial state (every clock 0, time 0) and ends in
@@ -222,13 +222,6 @@ fn contains(set: &Federation, clocks: &[Rational]) -> bool {
         values.push(value);
     }
     i64::try_from(scale).is_ok_and(|scale| set.contains_scaled(&values, scale))
-}
-
-fn gcd(mut a: i128, mut b: i128) -> i128 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a.abs().max(1)
 }
 
 /// What happens next in a play.

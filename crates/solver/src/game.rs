@@ -79,28 +79,6 @@ struct Fixed {
     stuck: Federation,
 }
 
-impl State {
-    /// Stands in for a state while it is rebuilt.
-    fn placeholder() -> State {
-        let nothing = Federation::empty(1);
-        State {
-            discrete: DiscreteId(0),
-            zone: Dbm::empty(1),
-            successors: None,
-            predecessors: Vec::new(),
-            decided: nothing.clone(),
-            goal: nothing.clone(),
-            bad: nothing.clone(),
-            lock: nothing.clone(),
-            layers: Vec::new(),
-            undecided: nothing,
-            fixed: None,
-            terminal: true,
-            queued: false,
-        }
-    }
-}
-
 pub(crate) struct Game<'n> {
     pub(crate) kind: Kind,
     pub(crate) product: Product<'n>,
@@ -319,11 +297,13 @@ impl Game<'_> {
     fn enlarge(&mut self, id: StateId, zone: Dbm) -> Result<(), SolveError> {
         let discrete = self.states[id].discrete;
         let mut grown = self.fresh(discrete, zone.clone())?;
-        let mut old = std::mem::replace(&mut self.states[id], State::placeholder());
+        let old_bytes = self.state_bytes(&self.states[id]);
+        let old = &mut self.states[id];
         grown.predecessors = std::mem::take(&mut old.predecessors);
         let (was_terminal, terminal) = (old.terminal, grown.terminal);
-        self.account(self.state_bytes(&grown), self.state_bytes(&old));
-        self.index.remove(&(discrete, old.zone));
+        let old_zone = std::mem::replace(&mut old.zone, Dbm::empty(1));
+        self.account(self.state_bytes(&grown), old_bytes);
+        self.index.remove(&(discrete, old_zone));
         self.index.insert((discrete, zone), id);
         let predecessors = grown.predecessors.clone();
         self.states[id] = grown;

@@ -109,8 +109,7 @@ fn safety_rules(game: &Game<'_>) -> Vec<RawRule> {
     let mut rules = Vec::new();
     for state in &game.states {
         let Some(successors) = &state.successors else { continue };
-        let mut not_losing = Federation::from(state.zone.clone());
-        not_losing.subtract(&state.decided);
+        let mut not_losing = state.undecided.clone();
         if not_losing.is_empty() {
             continue;
         }
@@ -126,10 +125,8 @@ fn safety_rules(game: &Game<'_>) -> Vec<RawRule> {
             if !transition.controllable {
                 continue;
             }
-            let target = &game.states[target];
-            let mut safe_part = Federation::from(target.zone.clone());
-            safe_part.subtract(&target.decided);
-            let mut part = game.product.predecessor(&state.zone, transition, &safe_part);
+            let safe_part = &game.states[target].undecided;
+            let mut part = game.product.predecessor(&state.zone, transition, safe_part);
             part.intersect(&urgent);
             if !part.is_empty() {
                 urgent.subtract(&part);
