@@ -63,6 +63,8 @@ pub(crate) struct Product<'n> {
     pub(crate) discrete_states: Vec<DiscreteState>,
     /// Per discrete state: the extrapolation bound of every clock (see [`ClockBounds::of`]).
     local_bounds: Vec<Box<[i32]>>,
+    /// Per discrete state: the conjunction of its locations' invariants.
+    local_invariants: Vec<Box<[Constraint]>>,
     discrete_index: HashMap<DiscreteState, DiscreteId>,
     pub(crate) moves: Vec<Move>,
     move_index: HashMap<Move, MoveId>,
@@ -141,6 +143,7 @@ impl<'n> Product<'n> {
             bounds,
             discrete_states: Vec::new(),
             local_bounds: Vec::new(),
+            local_invariants: Vec::new(),
             discrete_index: HashMap::new(),
             moves: Vec::new(),
             move_index: HashMap::new(),
@@ -153,6 +156,10 @@ impl<'n> Product<'n> {
         }
         let id = DiscreteId(self.discrete_states.len() as u32);
         self.local_bounds.push(self.bounds.of(&state.locations));
+        let invariant = state.locations.iter().enumerate().flat_map(|(process, location)| {
+            self.invariants[process][location.index()].iter().copied()
+        });
+        self.local_invariants.push(invariant.collect());
         self.discrete_states.push(state.clone());
         self.discrete_index.insert(state, id);
         id
@@ -171,13 +178,8 @@ impl<'n> Product<'n> {
     }
 
     /// The conjunction of the invariants of the locations of `state`.
-    pub(crate) fn invariant(&self, state: DiscreteId) -> Vec<Constraint> {
-        let locations = &self.discrete(state).locations;
-        let mut out = Vec::new();
-        for (process, location) in locations.iter().enumerate() {
-            out.extend(self.invariants[process][location.index()].iter().copied());
-        }
-        out
+    pub(crate) fn invariant(&self, state: DiscreteId) -> &[Constraint] {
+        &self.local_invariants[state.0 as usize]
     }
 
     /// Whether the invariant of `state` bounds some clock, so that time cannot pass forever.
@@ -188,7 +190,7 @@ impl<'n> Product<'n> {
     /// The points of `zone` where time cannot pass: on the bound `x <= c` of an invariant.
     pub(crate) fn time_lock(&self, state: DiscreteId, zone: &Dbm) -> Federation {
         let mut lock = Federation::empty(self.dim);
-        for constraint in self.invariant(state) {
+        for &constraint in self.invariant(state) {
             let mut at_bound = zone.clone();
             if at_bound.constrain(constraint.negated_weak()) {
                 lock.add(at_bound);
@@ -246,6 +248,10 @@ impl<'n> Product<'n> {
         transition: &Transition,
         into: &Federation,
     ) -> Federation {
+        let mut source = zone.clone();
+        if !source.constrain_all(transition.guard.iter().copied()) {
+            return Federation::empty(self.dim);
+        }
         let mut result = into.clone();
         for &clock in &transition.resets {
             result.constrain(Constraint::upper(clock, Bound::le(0)));
@@ -253,10 +259,7 @@ impl<'n> Product<'n> {
         for &clock in &transition.resets {
             result.free(clock);
         }
-        for &constraint in &transition.guard {
-            result.constrain(constraint);
-        }
-        result.intersect_dbm(zone);
+        result.intersect_dbm(&source);
         result
     }
 

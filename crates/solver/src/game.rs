@@ -27,7 +27,7 @@
 use std::collections::{HashMap, VecDeque};
 
 use pursue_tga::Network;
-use pursue_zones::{Bound, Dbm, Federation};
+use pursue_zones::{Bound, Dbm, Federation, Relation};
 
 use crate::budget::{Budget, Progress};
 use crate::counterexample;
@@ -68,14 +68,15 @@ pub(crate) struct State {
     /// Decided entirely when created: never expanded.
     terminal: bool,
     queued: bool,
+    /// Its expansion was skipped because every predecessor was decided entirely; it is queued
+    /// again when a predecessor that is not appears.
+    deferred: bool,
 }
 
-/// The parts of an evaluation that depend only on a state's zone and its successors' zones.
+/// The part of an evaluation that depends only on a state's zone and its successors' zones.
 struct Fixed {
-    /// Where some controllable move can be taken: `⋃_c Pre_c(T)`.
-    controllable_enabled: Federation,
-    /// Safety: the time-locks where the controller is stuck (no controllable move), or every
-    /// time-lock when they count as safe. Reachability: unused (empty).
+    /// The time-locks where the controller is stuck: no controllable move,
+    /// `Lock \ ⋃_c Pre_c(T)`. Safety with time-locks counted as safe: every time-lock.
     stuck: Federation,
 }
 
@@ -84,7 +85,6 @@ pub(crate) struct Game<'n> {
     pub(crate) product: Product<'n>,
     query: Query,
     pub(crate) states: Vec<State>,
-    index: HashMap<(DiscreteId, Dbm), StateId>,
     /// The states of each discrete state, for the inclusion test.
     by_discrete: HashMap<DiscreteId, Vec<StateId>>,
     /// Per discrete state: its transitions, and `(goal, unsafe)` valuations.
@@ -130,7 +130,6 @@ pub(crate) fn solve(
         product,
         query: query.clone(),
         states: Vec::new(),
-        index: HashMap::new(),
         by_discrete: HashMap::new(),
         transitions: HashMap::new(),
         conditions: HashMap::new(),
@@ -216,6 +215,7 @@ pub(crate) fn solve(
         discrete_states: game.product.discrete_states.len(),
         evaluations: game.evaluations,
         enlarged_states: game.enlarged,
+        pruned_states: game.states.iter().filter(|s| s.deferred).count(),
         elapsed: budget.elapsed(),
         peak_memory_bytes: game.peak_memory_bytes,
     };
@@ -259,33 +259,35 @@ impl Game<'_> {
 
     /// The state `(discrete, zone)`, created (and queued for expansion) when new.
     fn state(&mut self, discrete: DiscreteId, zone: Dbm) -> Result<StateId, SolveError> {
-        if let Some(&id) = self.index.get(&(discrete, zone.clone())) {
-            return Ok(id);
-        }
         if let Some(siblings) = self.by_discrete.get(&discrete) {
             // A move into a zone that an existing state of the same discrete state includes goes
             // to that state. Sound and complete: winning (and losing) sets are sets of concrete
             // states, and every concrete successor still lies in some successor state
-            // (docs/solver.md).
-            if let Some(&id) = siblings.iter().find(|&&s| zone.is_subset_of(&self.states[s].zone)) {
-                return Ok(id);
+            // (docs/solver.md). Failing that, a state not expanded yet whose zone the new one
+            // includes grows into it: nothing has been derived from its zone but the sets its
+            // predecessors read, which only grow.
+            let mut grows = None;
+            for &sibling in siblings {
+                match zone.relation(&self.states[sibling].zone) {
+                    Relation::Equal | Relation::Subset => return Ok(sibling),
+                    Relation::Superset
+                        if grows.is_none() && self.states[sibling].successors.is_none() =>
+                    {
+                        grows = Some(sibling);
+                    }
+                    _ => {}
+                }
             }
-            // A state not expanded yet whose zone the new one includes grows into it: nothing has
-            // been derived from its zone but the sets its predecessors read, which only grow.
-            if let Some(&id) = siblings.iter().find(|&&s| {
-                let sibling = &self.states[s];
-                sibling.successors.is_none() && sibling.zone.is_subset_of(&zone)
-            }) {
+            if let Some(id) = grows {
                 self.enlarge(id, zone)?;
                 return Ok(id);
             }
         }
-        let state = self.fresh(discrete, zone.clone())?;
+        let state = self.fresh(discrete, zone)?;
         let id = self.states.len();
         let terminal = state.terminal;
         self.account(self.state_bytes(&state), 0);
         self.states.push(state);
-        self.index.insert((discrete, zone), id);
         self.by_discrete.entry(discrete).or_default().push(id);
         if !terminal {
             self.expand_queue.push_back(id);
@@ -296,23 +298,20 @@ impl Game<'_> {
     /// Replaces the zone of an unexpanded state by a larger one.
     fn enlarge(&mut self, id: StateId, zone: Dbm) -> Result<(), SolveError> {
         let discrete = self.states[id].discrete;
-        let mut grown = self.fresh(discrete, zone.clone())?;
+        let mut grown = self.fresh(discrete, zone)?;
         let old_bytes = self.state_bytes(&self.states[id]);
         let old = &mut self.states[id];
         grown.predecessors = std::mem::take(&mut old.predecessors);
         let (was_terminal, terminal) = (old.terminal, grown.terminal);
-        let old_zone = std::mem::replace(&mut old.zone, Dbm::empty(1));
+        let was_deferred = old.deferred;
         self.account(self.state_bytes(&grown), old_bytes);
-        self.index.remove(&(discrete, old_zone));
-        self.index.insert((discrete, zone), id);
-        let predecessors = grown.predecessors.clone();
         self.states[id] = grown;
-        if was_terminal && !terminal {
+        // A deferred state grows only for a predecessor being expanded, which is not decided.
+        if (was_terminal || was_deferred) && !terminal {
             self.expand_queue.push_back(id);
         }
-        for predecessor in predecessors {
-            self.enqueue_evaluation(predecessor);
-        }
+        // The predecessors need no new evaluation: their moves lead into the old zone, where
+        // the decided set (goal or unsafe points, as the state was never evaluated) is the same.
         self.enlarged += 1;
         Ok(())
     }
@@ -368,11 +367,21 @@ impl Game<'_> {
             fixed: None,
             terminal,
             queued: false,
+            deferred: false,
         })
     }
 
     fn expand(&mut self, id: StateId) -> Result<(), SolveError> {
-        if self.states[id].successors.is_some() || self.states[id].terminal {
+        let state = &self.states[id];
+        if state.successors.is_some() || state.terminal {
+            return Ok(());
+        }
+        // Only the points a predecessor has not decided yet can reach this state in a play
+        // that matters; when there is none, what lies beyond cannot change the verdict.
+        if !state.predecessors.is_empty()
+            && state.predecessors.iter().all(|&p| self.states[p].undecided.is_empty())
+        {
+            self.states[id].deferred = true;
             return Ok(());
         }
         let discrete = self.states[id].discrete;
@@ -399,6 +408,9 @@ impl Game<'_> {
             }
             let target = self.state(target_discrete, next)?;
             successors.push((index, target));
+            if std::mem::take(&mut self.states[target].deferred) {
+                self.expand_queue.push_back(target);
+            }
             let predecessors = &mut self.states[target].predecessors;
             if predecessors.last() != Some(&id) && !predecessors.contains(&id) {
                 predecessors.push(id);
@@ -424,57 +436,69 @@ impl Game<'_> {
             Kind::Reachability => self.evaluate_reachability(id),
             Kind::Safety => self.evaluate_safety(id),
         };
-        if grown {
+        if let Some(new_part) = grown {
             let predecessors = self.states[id].predecessors.clone();
             for predecessor in predecessors {
-                self.enqueue_evaluation(predecessor);
+                if !self.states[predecessor].queued && self.affects(predecessor, id, &new_part) {
+                    self.enqueue_evaluation(predecessor);
+                }
             }
         }
         Ok(())
     }
 
+    /// Whether `target`'s decided set growing by `new_part` can change `source`'s. A point of
+    /// `source` changes sides only if its delay path meets a point whose move into `target`
+    /// now lands in `new_part`: that point's controllable move now wins (or loses), or its
+    /// uncontrollable one no longer spoils (or now does). So when no undecided point can delay
+    /// into `Pre_e(new_part)` for an edge `e` into `target`, the evaluation can wait; a later
+    /// one reads every successor afresh.
+    fn affects(&self, source: StateId, target: StateId, new_part: &Federation) -> bool {
+        let state = &self.states[source];
+        if state.undecided.is_empty() {
+            return false;
+        }
+        let transitions = &self.transitions[&state.discrete];
+        state.successors.iter().flatten().filter(|&&(_, t)| t == target).any(|&(index, _)| {
+            let mut reaching = self.product.predecessor(&state.zone, &transitions[index], new_part);
+            reaching.down();
+            reaching.intersects(&state.undecided)
+        })
+    }
+
     /// Computes [`Fixed`] of a state once.
     fn fix(&mut self, id: StateId) {
-        if self.states[id].fixed.is_some() {
+        let state = &self.states[id];
+        if state.fixed.is_some() {
             return;
         }
-        let dim = self.product.dim;
-        let state = &self.states[id];
-        let transitions = &self.transitions[&state.discrete];
-        let mut controllable_enabled = Federation::empty(dim);
-        for &(index, target) in state.successors.iter().flatten() {
-            let transition = &transitions[index];
-            if transition.controllable {
-                let whole = Federation::from(self.states[target].zone.clone());
-                controllable_enabled.union(&self.product.predecessor(
-                    &state.zone,
-                    transition,
-                    &whole,
-                ));
+        let mut stuck = state.lock.clone();
+        let safe_time_locks = self.kind == Kind::Safety && self.time_locks_are_safe;
+        if !stuck.is_empty() && !safe_time_locks {
+            let transitions = &self.transitions[&state.discrete];
+            for &(index, target) in state.successors.iter().flatten() {
+                let transition = &transitions[index];
+                if transition.controllable {
+                    let whole = Federation::from(self.states[target].zone.clone());
+                    stuck.subtract(&self.product.predecessor(&state.zone, transition, &whole));
+                }
             }
         }
-        let stuck = match self.kind {
-            Kind::Reachability => Federation::empty(dim),
-            Kind::Safety => {
-                let mut stuck = state.lock.clone();
-                if !self.time_locks_are_safe {
-                    stuck.subtract(&controllable_enabled);
-                }
-                stuck
-            }
-        };
-        let bytes = federation_bytes(&controllable_enabled) + federation_bytes(&stuck);
-        self.states[id].fixed = Some(Fixed { controllable_enabled, stuck });
-        self.account(bytes, 0);
+        self.account(federation_bytes(&stuck), 0);
+        self.states[id].fixed = Some(Fixed { stuck });
     }
 
     /// Replaces a state's decided set by `decided`, which includes it: winning (and losing)
-    /// sets only grow, since the targets' sets do.
-    fn grow(&mut self, id: StateId, mut decided: Federation) {
+    /// sets only grow, since the targets' sets do. `undecided` is the rest of the zone, when
+    /// the caller knows it.
+    fn grow(&mut self, id: StateId, mut decided: Federation, undecided: Option<Federation>) {
         decided.reduce();
         let state = &mut self.states[id];
-        let mut undecided = Federation::from(state.zone.clone());
-        undecided.subtract(&decided);
+        let undecided = undecided.unwrap_or_else(|| {
+            let mut rest = Federation::from(state.zone.clone());
+            rest.subtract(&decided);
+            rest
+        });
         let before = federation_bytes(&state.decided) + federation_bytes(&state.undecided);
         let after = federation_bytes(&decided) + federation_bytes(&undecided);
         state.decided = decided;
@@ -482,23 +506,25 @@ impl Game<'_> {
         self.account(after, before);
     }
 
-    fn evaluate_reachability(&mut self, id: StateId) -> bool {
+    fn evaluate_reachability(&mut self, id: StateId) -> Option<Federation> {
         // Nothing wins here yet and no successor has winning points: W stays empty.
         let state = &self.states[id];
         if state.decided.is_empty()
             && state.successors.iter().flatten().all(|&(_, t)| self.states[t].decided.is_empty())
         {
-            return false;
+            return None;
         }
         self.fix(id);
         let dim = self.product.dim;
         let state = &self.states[id];
         let zone = &state.zone;
         let transitions = &self.transitions[&state.discrete];
-        let Some(fixed) = &state.fixed else { return false };
+        let Some(fixed) = &state.fixed else { return None };
         let mut good = state.decided.clone();
         let mut bad = state.bad.clone();
+        // Only where the controller is stuck does an environment move into W help it.
         let mut environment_into_winning = Federation::empty(dim);
+        let forcing = !fixed.stuck.is_empty();
         let mut takes = Vec::new();
         for &(index, target) in state.successors.iter().flatten() {
             let transition = &transitions[index];
@@ -514,33 +540,35 @@ impl Game<'_> {
                 if !target.undecided.is_empty() {
                     bad.union(&self.product.predecessor(zone, transition, &target.undecided));
                 }
-                if !target.decided.is_empty() {
+                if forcing && !target.decided.is_empty() {
                     let into_winning = self.product.predecessor(zone, transition, &target.decided);
                     environment_into_winning.union(&into_winning);
                 }
             }
         }
         if !environment_into_winning.is_empty() {
-            let mut forced = state.lock.clone();
-            forced.subtract(&fixed.controllable_enabled);
+            let mut forced = fixed.stuck.clone();
             forced.intersect(&environment_into_winning);
             good.union(&forced);
         }
         bad.subtract(&state.goal);
-        let mut winning = good.predt_restricted(&bad, zone);
-        if !winning.intersects(&state.undecided) {
-            return false;
-        }
+        let winning = good.predt_restricted(&bad, zone);
+        // W only grows (`good` grows and `bad` shrinks with the targets' W), so `winning`
+        // already holds it, and what is new is undecided.
+        debug_assert!(state.decided.is_subset_of(&winning));
         let mut new_part = winning.clone();
-        new_part.subtract(&state.decided);
-        winning.union(&state.decided);
+        new_part.intersect(&state.undecided);
+        if new_part.is_empty() {
+            return None;
+        }
         let discrete = state.discrete;
-        self.grow(id, winning);
+        self.grow(id, winning, None);
+        let grown = new_part.clone();
         strategy::record_reachability(&mut self.rules, id, discrete, new_part, takes);
-        true
+        Some(grown)
     }
 
-    fn evaluate_safety(&mut self, id: StateId) -> bool {
+    fn evaluate_safety(&mut self, id: StateId) -> Option<Federation> {
         // Without a bad point of its own and with no losing point in any successor, the
         // controller can always wait until one of its moves is enabled (each leads to a state
         // that is not losing), until a time-lock where nobody may move, or forever: L stays
@@ -549,13 +577,13 @@ impl Game<'_> {
         if state.bad.is_empty()
             && state.successors.iter().flatten().all(|&(_, t)| self.states[t].decided.is_empty())
         {
-            return false;
+            return None;
         }
         self.fix(id);
         let state = &self.states[id];
         let zone = &state.zone;
         let transitions = &self.transitions[&state.discrete];
-        let Some(fixed) = &state.fixed else { return false };
+        let Some(fixed) = &state.fixed else { return None };
         let mut good = fixed.stuck.clone();
         let mut bad = state.bad.clone();
         for &(index, target) in state.successors.iter().flatten() {
@@ -581,17 +609,19 @@ impl Game<'_> {
         controller_wins.reduce();
         let mut losing = Federation::from(zone.clone());
         losing.subtract(&controller_wins);
-        if !losing.intersects(&state.undecided) {
-            return false;
-        }
+        // L only grows, as W does in `evaluate_reachability`, so what is new is undecided.
+        debug_assert!(state.decided.is_subset_of(&losing));
         let mut new_part = losing.clone();
-        new_part.subtract(&state.decided);
-        losing.union(&state.decided);
+        new_part.intersect(&state.undecided);
+        if new_part.is_empty() {
+            return None;
+        }
         self.account(federation_bytes(&new_part), 0);
         let rank = self.evaluations;
-        self.states[id].layers.push((rank, new_part));
-        self.grow(id, losing);
-        true
+        self.states[id].layers.push((rank, new_part.clone()));
+        // The zone minus `losing` is where the controller wins.
+        self.grow(id, losing, Some(controller_wins));
+        Some(new_part)
     }
 
     pub(crate) fn transitions_of(&self, discrete: DiscreteId) -> &[Transition] {

@@ -143,6 +143,8 @@ pub struct Statistics {
     pub evaluations: usize,
     /// States that grew, before their expansion, into a larger zone that reached them.
     pub enlarged_states: usize,
+    /// States never expanded, since every move into them came from a decided point.
+    pub pruned_states: usize,
     pub elapsed: Duration,
     /// The largest estimate of the solver's data, in bytes.
     pub peak_memory_bytes: u64,

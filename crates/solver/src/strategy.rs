@@ -6,8 +6,8 @@
 //! winning set as it stood then, and the rest get "wait". The order in which points became
 //! winning is a ranking: a take leads to points that were winning earlier, and waiting reaches a
 //! take (or a forced move of the environment) of the same rank. Rules of one discrete state are
-//! merged in rank order, each keeping only the points no earlier rule covers, so the rules of a
-//! state are disjoint and a point's rule is the one of its lowest rank.
+//! merged in rank order, each keeping only the points no earlier rule of another action covers,
+//! so the rules of a state are disjoint and a point's rule is the one of its lowest rank.
 //!
 //! Safety strategies are read off the final losing sets: where delaying may meet a losing point
 //! or an invariant bound, take the first controllable move into the target's non-losing part;
@@ -155,25 +155,25 @@ pub(crate) fn extract(game: &Game<'_>, budget: &Budget) -> Result<Strategy, Unkn
         Kind::Safety => (StrategyKind::Safety, Some(safety_rules(game))),
     };
     let raw_rules = raw.as_ref().unwrap_or(&game.rules);
-    let dim = game.product.dim;
-    // Per discrete state: the points covered so far and the merged rules.
-    let mut covered: Vec<Option<Federation>> = vec![None; game.product.discrete_states.len()];
+    // Per discrete state: the merged rules. A rule keeps the points that no earlier rule of
+    // another action covers; points an earlier rule of its own action covers may be added
+    // again, which keeps the pieces large and the actions' zones disjoint.
     let mut merged: Vec<Vec<(RawAction, Federation)>> =
         vec![Vec::new(); game.product.discrete_states.len()];
     for (number, rule) in raw_rules.iter().enumerate() {
         if number % 256 == 255 {
             budget.check(game.memory_bytes)?;
         }
-        let slot = rule.discrete.0 as usize;
-        let seen = covered[slot].get_or_insert_with(|| Federation::empty(dim));
+        let rules = &mut merged[rule.discrete.0 as usize];
         let mut zone = rule.zone.clone();
-        zone.subtract(seen);
+        for (action, covered) in rules.iter() {
+            if *action != rule.action {
+                zone.subtract(covered);
+            }
+        }
         if zone.is_empty() {
             continue;
         }
-        // `seen ∪ (zone \ seen)` is `seen ∪ zone`, and the whole zone has fewer pieces.
-        seen.union(&rule.zone);
-        let rules = &mut merged[slot];
         match rules.iter_mut().find(|(action, _)| *action == rule.action) {
             Some((_, existing)) => existing.union(&zone),
             None => rules.push((rule.action, zone)),

@@ -360,32 +360,20 @@ impl Dbm {
     /// Compares the two zones as sets in one pass over the matrices.
     pub fn relation(&self, other: &Dbm) -> Relation {
         self.check_same_dim(other);
-        match (self.is_empty(), other.is_empty()) {
-            (true, true) => return Relation::Equal,
-            (true, false) => return Relation::Subset,
-            (false, true) => return Relation::Superset,
-            (false, false) => {}
-        }
-        let mut subset = true;
-        let mut superset = true;
-        for (mine, theirs) in self.bounds.iter().zip(other.bounds.iter()) {
-            subset &= mine <= theirs;
-            superset &= mine >= theirs;
-            if !subset && !superset {
-                return Relation::Different;
-            }
-        }
-        match (subset, superset) {
-            (true, true) => Relation::Equal,
-            (true, false) => Relation::Subset,
-            (false, true) => Relation::Superset,
-            (false, false) => Relation::Different,
-        }
+        relation(&self.bounds, &other.bounds)
     }
 
     /// Whether `self ⊆ other`.
     pub fn is_subset_of(&self, other: &Dbm) -> bool {
-        matches!(self.relation(other), Relation::Equal | Relation::Subset)
+        self.check_same_dim(other);
+        if self.is_empty() {
+            return true;
+        }
+        if other.is_empty() {
+            return false;
+        }
+        let pairs = self.bounds.iter().zip(other.bounds.iter());
+        pairs.fold(true, |subset, (mine, theirs)| subset & (mine <= theirs))
     }
 
     /// The smallest zone holding both (entrywise loosest bounds, which stays canonical).
@@ -406,6 +394,40 @@ impl Dbm {
         let mut pieces = Vec::new();
         self.subtract_into(other, &other.minimal_constraints(), &mut pieces);
         pieces
+    }
+
+    /// Whether `self \ other ⊆ within`, piece by piece as in [`Dbm::subtract`], stopping at
+    /// the first piece that is not; `other_constraints` are `other`'s minimal ones.
+    pub(crate) fn difference_is_within(
+        &self,
+        other: &Dbm,
+        other_constraints: &[Constraint],
+        within: &Dbm,
+    ) -> bool {
+        if self.is_empty() {
+            return true;
+        }
+        if !self.intersects(other) {
+            return self.is_subset_of(within);
+        }
+        let n = self.dim;
+        let mut rest = self.clone();
+        for constraint in other_constraints {
+            let raw = constraint.bound.raw();
+            if rest.bounds[constraint.left * n + constraint.right] <= raw {
+                continue;
+            }
+            let mut piece = rest.clone();
+            if piece.constrain_raw(constraint.right, constraint.left, negate_raw(raw))
+                && !piece.is_subset_of(within)
+            {
+                return false;
+            }
+            if !rest.constrain_raw(constraint.left, constraint.right, raw) {
+                break;
+            }
+        }
+        true
     }
 
     /// Appends the pieces of `self \ other` to `out`; `other_constraints` are the minimal
@@ -653,6 +675,27 @@ impl Dbm {
 
     pub(crate) fn check_same_dim(&self, other: &Dbm) {
         assert_eq!(self.dim, other.dim, "zones of different dimensions");
+    }
+}
+
+/// The relation of two canonical (or canonically empty) matrices of the same dimension.
+fn relation(mine: &[i32], theirs: &[i32]) -> Relation {
+    match (mine[0] != LE_ZERO, theirs[0] != LE_ZERO) {
+        (true, true) => return Relation::Equal,
+        (true, false) => return Relation::Subset,
+        (false, true) => return Relation::Superset,
+        (false, false) => {}
+    }
+    // Without early exits the comparisons vectorise, which is faster at these sizes.
+    let (subset, superset) = mine
+        .iter()
+        .zip(theirs)
+        .fold((true, true), |(sub, sup), (a, b)| (sub & (a <= b), sup & (a >= b)));
+    match (subset, superset) {
+        (true, true) => Relation::Equal,
+        (true, false) => Relation::Subset,
+        (false, true) => Relation::Superset,
+        (false, false) => Relation::Different,
     }
 }
 

@@ -261,48 +261,49 @@ impl Federation {
 
     /// Merges pairs of DBMs whose union is convex (the union equals their hull), until no pair
     /// merges. The set does not change; the number of DBMs never grows.
+    ///
+    /// One pass suffices: each DBM is tried against every other after its last change, and a
+    /// merge is symmetric, so every pair has been tried in its current form at the end.
     pub fn reduce(&mut self) {
         if self.dbms.len() < 2 {
             return;
         }
-        // Minimal constraints of each DBM, kept in step with `self.dbms`.
-        let mut constraints: Vec<Vec<Constraint>> =
-            self.dbms.iter().map(Dbm::minimal_constraints).collect();
-        let mut changed = true;
-        while changed {
-            changed = false;
-            let mut i = 0;
-            while i < self.dbms.len() {
-                let mut j = 0;
-                while j < self.dbms.len() {
-                    let hull = (j != i)
-                        .then(|| convex_union(&self.dbms[i], &constraints[i], &self.dbms[j]))
-                        .flatten();
-                    let Some(hull) = hull else {
-                        j += 1;
-                        continue;
-                    };
-                    constraints[i] = hull.minimal_constraints();
-                    self.dbms[i] = hull;
-                    // The hull replaces both and may include other DBMs: drop them all.
-                    let mut k = 0;
-                    while k < self.dbms.len() {
-                        if k != i && self.dbms[k].is_subset_of(&self.dbms[i]) {
-                            let last = self.dbms.len() - 1;
-                            self.dbms.swap_remove(k);
-                            constraints.swap_remove(k);
-                            if i == last {
-                                i = k;
-                            }
-                        } else {
-                            k += 1;
-                        }
-                    }
-                    changed = true;
-                    j = 0;
+        // Minimal constraints of each DBM, computed when first needed and kept in step with
+        // `self.dbms`.
+        let mut constraints: Vec<Option<Vec<Constraint>>> = vec![None; self.dbms.len()];
+        let mut i = 0;
+        while i < self.dbms.len() {
+            let mut j = 0;
+            while j < self.dbms.len() {
+                if j == i || !self.dbms[i].touches(&self.dbms[j]) {
+                    j += 1;
+                    continue;
                 }
-                i += 1;
+                let (a, b) = (&self.dbms[i], &self.dbms[j]);
+                let a_constraints = constraints[i].get_or_insert_with(|| a.minimal_constraints());
+                let Some(hull) = convex_union(a, a_constraints, b) else {
+                    j += 1;
+                    continue;
+                };
+                constraints[i] = None;
+                self.dbms[i] = hull;
+                // The hull replaces both and may include other DBMs: drop them all.
+                let mut k = 0;
+                while k < self.dbms.len() {
+                    if k != i && self.dbms[k].is_subset_of(&self.dbms[i]) {
+                        let last = self.dbms.len() - 1;
+                        self.dbms.swap_remove(k);
+                        constraints.swap_remove(k);
+                        if i == last {
+                            i = k;
+                        }
+                    } else {
+                        k += 1;
+                    }
+                }
+                j = 0;
             }
+            i += 1;
         }
     }
 
@@ -489,13 +490,9 @@ fn is_covered(zone: &Dbm, cover: &[Dbm]) -> bool {
 }
 
 /// The hull of `a` and `b` when it equals `a ∪ b`; `a_constraints` are `a`'s minimal ones.
+/// `a` and `b` touch (see [`Dbm::touches`]).
 fn convex_union(a: &Dbm, a_constraints: &[Constraint], b: &Dbm) -> Option<Dbm> {
-    if !a.touches(b) {
-        return None;
-    }
     let hull = a.convex_hull(b);
     // hull = a ∪ b iff every piece of hull \ a lies in b.
-    let mut pieces = Vec::new();
-    hull.subtract_into(a, a_constraints, &mut pieces);
-    pieces.iter().all(|piece| piece.is_subset_of(b)).then_some(hull)
+    hull.difference_is_within(a, a_constraints, b).then_some(hull)
 }

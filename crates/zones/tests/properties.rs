@@ -201,6 +201,13 @@ proptest! {
         reduced.reduce();
         prop_assert!(reduced.len() <= union.len());
         check_against(&reduced, a.dim, seed, |p| a.contains(&p.values, p.scale) || b.contains(&p.values, p.scale))?;
+        // Fully reduced: no two of its DBMs have a convex union.
+        for (i, first) in reduced.iter().enumerate() {
+            for second in reduced.iter().skip(i + 1) {
+                let pair = Federation::from_dbms(a.dim, [first.clone(), second.clone()]);
+                prop_assert!(!Federation::from(first.convex_hull(second)).is_subset_of(&pair));
+            }
+        }
     }
 
     #[test]
