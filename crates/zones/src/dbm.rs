@@ -396,38 +396,15 @@ impl Dbm {
         pieces
     }
 
-    /// Whether `self \ other ⊆ within`, piece by piece as in [`Dbm::subtract`], stopping at
-    /// the first piece that is not; `other_constraints` are `other`'s minimal ones.
+    /// Whether `self \ other ⊆ within`, stopping at the first piece that is not;
+    /// `other_constraints` are `other`'s minimal ones.
     pub(crate) fn difference_is_within(
         &self,
         other: &Dbm,
         other_constraints: &[Constraint],
         within: &Dbm,
     ) -> bool {
-        if self.is_empty() {
-            return true;
-        }
-        if !self.intersects(other) {
-            return self.is_subset_of(within);
-        }
-        let n = self.dim;
-        let mut rest = self.clone();
-        for constraint in other_constraints {
-            let raw = constraint.bound.raw();
-            if rest.bounds[constraint.left * n + constraint.right] <= raw {
-                continue;
-            }
-            let mut piece = rest.clone();
-            if piece.constrain_raw(constraint.right, constraint.left, negate_raw(raw))
-                && !piece.is_subset_of(within)
-            {
-                return false;
-            }
-            if !rest.constrain_raw(constraint.left, constraint.right, raw) {
-                break;
-            }
-        }
-        true
+        self.each_piece_of_difference(other, other_constraints, |piece| piece.is_subset_of(within))
     }
 
     /// Appends the pieces of `self \ other` to `out`; `other_constraints` are the minimal
@@ -438,33 +415,48 @@ impl Dbm {
         other_constraints: &[Constraint],
         out: &mut Vec<Dbm>,
     ) {
+        self.each_piece_of_difference(other, other_constraints, |piece| {
+            out.push(piece);
+            true
+        });
+    }
+
+    /// Hands the disjoint pieces of `self \ other` to `visit`, one per minimal constraint of
+    /// `other` that cuts, until `visit` returns false; returns whether it never did.
+    fn each_piece_of_difference(
+        &self,
+        other: &Dbm,
+        other_constraints: &[Constraint],
+        mut visit: impl FnMut(Dbm) -> bool,
+    ) -> bool {
         if self.is_empty() {
-            return;
+            return true;
         }
         if !self.intersects(other) {
-            out.push(self.clone());
-            return;
+            return visit(self.clone());
         }
         if self.is_subset_of(other) {
-            return;
+            return true;
         }
         let n = self.dim;
         let mut rest = self.clone();
         for constraint in other_constraints {
-            let index = constraint.left * n + constraint.right;
             let raw = constraint.bound.raw();
-            if rest.bounds[index] <= raw {
+            if rest.bounds[constraint.left * n + constraint.right] <= raw {
                 continue;
             }
             // rest ∩ ¬c, then rest := rest ∩ c: the pieces are disjoint.
             let mut piece = rest.clone();
-            if piece.constrain_raw(constraint.right, constraint.left, negate_raw(raw)) {
-                out.push(piece);
+            if piece.constrain_raw(constraint.right, constraint.left, negate_raw(raw))
+                && !visit(piece)
+            {
+                return false;
             }
             if !rest.constrain_raw(constraint.left, constraint.right, raw) {
                 break;
             }
         }
+        true
     }
 
     /// Max-bounds extrapolation `Extra_M` (k-normalisation), with `max[k]` the largest constant
