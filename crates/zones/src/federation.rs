@@ -1,5 +1,6 @@
 //! Federations: finite unions of zones, and the safe timed predecessor.
 
+use std::cell::OnceCell;
 use std::fmt;
 
 use crate::dbm::{Constraint, Dbm, Relation};
@@ -354,12 +355,12 @@ impl Federation {
                 let late_escapes = late_escapes(good, bad_zone, &mut pieces);
                 let old = std::mem::take(&mut acc);
                 for a in old {
-                    if !a.intersects(&bad_zone.past) {
+                    if !a.intersects(bad_zone.past()) {
                         add_pruned(&mut acc, a);
                         continue;
                     }
                     pieces.clear();
-                    a.subtract_into(&bad_zone.past, &bad_zone.past_constraints, &mut pieces);
+                    a.subtract_into(bad_zone.past(), bad_zone.past_constraints(), &mut pieces);
                     for piece in pieces.drain(..) {
                         add_pruned(&mut acc, piece);
                     }
@@ -414,23 +415,39 @@ impl fmt::Debug for Federation {
 }
 
 /// A DBM of the bad set with what Pred_t needs of it, computed once per call.
+/// A DBM of the bad set, with what `Pred_t` needs of it, computed when first needed: most bad
+/// DBMs miss most good ones.
 struct BadZone<'a> {
     zone: &'a Dbm,
-    constraints: Vec<Constraint>,
-    past: Dbm,
-    past_constraints: Vec<Constraint>,
+    constraints: OnceCell<Vec<Constraint>>,
+    past: OnceCell<Dbm>,
+    past_constraints: OnceCell<Vec<Constraint>>,
 }
 
 impl<'a> BadZone<'a> {
     fn new(zone: &'a Dbm) -> BadZone<'a> {
-        let mut past = zone.clone();
-        past.down();
         BadZone {
             zone,
-            constraints: zone.minimal_constraints(),
-            past_constraints: past.minimal_constraints(),
-            past,
+            constraints: OnceCell::new(),
+            past: OnceCell::new(),
+            past_constraints: OnceCell::new(),
         }
+    }
+
+    fn constraints(&self) -> &[Constraint] {
+        self.constraints.get_or_init(|| self.zone.minimal_constraints())
+    }
+
+    fn past(&self) -> &Dbm {
+        self.past.get_or_init(|| {
+            let mut past = self.zone.clone();
+            past.down();
+            past
+        })
+    }
+
+    fn past_constraints(&self) -> &[Constraint] {
+        self.past_constraints.get_or_init(|| self.past().minimal_constraints())
     }
 }
 
@@ -439,11 +456,11 @@ impl<'a> BadZone<'a> {
 fn late_escapes(good: &Dbm, bad: &BadZone<'_>, scratch: &mut Vec<Dbm>) -> Vec<Dbm> {
     let mut escapes = Vec::new();
     let mut meeting = good.clone();
-    if !meeting.intersect(&bad.past) {
+    if !meeting.intersect(bad.past()) {
         return escapes;
     }
     scratch.clear();
-    meeting.subtract_into(bad.zone, &bad.constraints, scratch);
+    meeting.subtract_into(bad.zone, bad.constraints(), scratch);
     for mut piece in scratch.drain(..) {
         piece.down();
         add_pruned(&mut escapes, piece);
