@@ -38,6 +38,13 @@ use crate::{Query, Solution, SolveError, SolveOptions, Statistics, Verdict};
 
 pub(crate) type StateId = usize;
 
+/// At most this many states are expanded in a row before the evaluations they queued run, one
+/// more per 512 states in the game. Evaluating after every expansion re-evaluates a predecessor
+/// once per new successor; a run lets one evaluation read several (`eb2`, paper profile:
+/// 108,783 evaluations down to 86,476). Small games keep single steps, which decide them after
+/// fewer states.
+const EXPANSIONS: usize = 64;
+
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Kind {
     Reachability,
@@ -152,36 +159,41 @@ pub(crate) fn solve(
     let origin = vec![0_i64; dim - 1];
 
     let mut steps: u64 = 0;
+    let mut checked: u64 = 0;
+    let mut reported: u64 = 0;
     let outcome = loop {
         let decided = game.states[initial].decided.contains_scaled(&origin, 1);
         if decided && !options.full_propagation {
             break None;
         }
-        steps += 1;
-        if steps.is_multiple_of(64)
-            && let Err(reason) = budget.check(game.memory_bytes)
-        {
-            break Some(reason);
+        if steps - checked >= 64 {
+            checked = steps;
+            if let Err(reason) = budget.check(game.memory_bytes) {
+                break Some(reason);
+            }
         }
-        if steps.is_multiple_of(512)
+        if steps - reported >= 512
             && let Some(progress) = options.progress.as_mut()
         {
+            reported = steps;
             progress(game.progress(&budget));
         }
         // Backward first for both kinds. UPPAAL-TIGA explores safety games forward first, but
         // propagating losing sets early stops losing games long before the state space is
         // exhausted (docs/solver.md).
-        let next = match game.evaluate_queue.pop_front() {
-            Some(state) => Some((state, true)),
-            None => game.expand_queue.pop_front().map(|s| (s, false)),
-        };
-        match next {
-            None => break None,
-            Some((state, true)) => {
-                game.states[state].queued = false;
-                game.evaluate(state)?;
-            }
-            Some((state, false)) => game.expand(state)?,
+        if let Some(state) = game.evaluate_queue.pop_front() {
+            game.states[state].queued = false;
+            game.evaluate(state)?;
+            steps += 1;
+            continue;
+        }
+        if game.expand_queue.is_empty() {
+            break None;
+        }
+        for _ in 0..(game.states.len() / 512).clamp(1, EXPANSIONS) {
+            let Some(state) = game.expand_queue.pop_front() else { break };
+            game.expand(state)?;
+            steps += 1;
         }
     };
     if let Some(progress) = options.progress.as_mut() {
@@ -197,13 +209,15 @@ pub(crate) fn solve(
     };
     // The budget covers the extraction too: a strategy not extracted in time is no answer.
     let strategy = match verdict {
-        Verdict::Feasible => match strategy::extract(&game, &budget) {
-            Ok(strategy) => Some(strategy),
-            Err(reason) => {
-                verdict = Verdict::Unknown(reason);
-                None
+        Verdict::Feasible => {
+            match strategy::extract(&game, initial, options.full_propagation, &budget) {
+                Ok(strategy) => Some(strategy),
+                Err(reason) => {
+                    verdict = Verdict::Unknown(reason);
+                    None
+                }
             }
-        },
+        }
         _ => None,
     };
     let counterexample = match verdict {
