@@ -13,6 +13,7 @@
 //! or an invariant bound, take the first controllable move into the target's non-losing part;
 //! everywhere else in the non-losing part, wait.
 
+use std::collections::{HashMap, VecDeque};
 use std::fmt::Write;
 
 use pursue_tga::{Edge, Network, Synchronisation};
@@ -67,6 +68,8 @@ pub(crate) enum RawAction {
 
 /// A rule as found, in rank order.
 pub(crate) struct RawRule {
+    /// The symbolic state whose evaluation found it.
+    state: StateId,
     discrete: DiscreteId,
     zone: Federation,
     action: RawAction,
@@ -75,7 +78,7 @@ pub(crate) struct RawRule {
 /// Splits the points that just became winning into takes and waits.
 pub(crate) fn record_reachability(
     rules: &mut Vec<RawRule>,
-    _state: StateId,
+    state: StateId,
     discrete: DiscreteId,
     new_part: Federation,
     takes: Vec<(MoveId, Federation)>,
@@ -85,11 +88,11 @@ pub(crate) fn record_reachability(
         let part = unmerged_intersection(&rest, &into_winning);
         if !part.is_empty() {
             rest.subtract(&part);
-            rules.push(RawRule { discrete, zone: part, action: RawAction::Take(movement) });
+            rules.push(RawRule { state, discrete, zone: part, action: RawAction::Take(movement) });
         }
     }
     if !rest.is_empty() {
-        rules.push(RawRule { discrete, zone: rest, action: RawAction::Wait });
+        rules.push(RawRule { state, discrete, zone: rest, action: RawAction::Wait });
     }
 }
 
@@ -105,56 +108,130 @@ fn unmerged_intersection(a: &Federation, b: &Federation) -> Federation {
     out
 }
 
-fn safety_rules(game: &Game<'_>) -> Vec<RawRule> {
-    let mut rules = Vec::new();
-    for state in &game.states {
-        let Some(successors) = &state.successors else { continue };
-        let mut not_losing = state.undecided.clone();
-        if not_losing.is_empty() {
+/// The safety rules of one state, read off the final losing sets.
+fn safety_rules(game: &Game<'_>, id: StateId, rules: &mut Vec<RawRule>) {
+    let state = &game.states[id];
+    let Some(successors) = &state.successors else { return };
+    let mut not_losing = state.undecided.clone();
+    if not_losing.is_empty() {
+        return;
+    }
+    let mut danger = state.decided.clone();
+    danger.union(&state.lock);
+    danger.down();
+    danger.intersect_dbm(&state.zone);
+    let mut urgent = not_losing.clone();
+    urgent.intersect(&danger);
+    let transitions = game.transitions_of(state.discrete);
+    for &(index, target) in successors {
+        let transition = &transitions[index];
+        if !transition.controllable {
             continue;
         }
-        let mut danger = state.decided.clone();
-        danger.union(&state.lock);
-        danger.down();
-        danger.intersect_dbm(&state.zone);
-        let mut urgent = not_losing.clone();
-        urgent.intersect(&danger);
-        let transitions = game.transitions_of(state.discrete);
-        for &(index, target) in successors {
-            let transition = &transitions[index];
-            if !transition.controllable {
-                continue;
-            }
-            let safe_part = &game.states[target].undecided;
-            let mut part = game.product.predecessor(&state.zone, transition, safe_part);
-            part.intersect(&urgent);
-            if !part.is_empty() {
-                urgent.subtract(&part);
-                not_losing.subtract(&part);
-                rules.push(RawRule {
-                    discrete: state.discrete,
-                    zone: part,
-                    action: RawAction::Take(transition.id),
-                });
-            }
-        }
-        if !not_losing.is_empty() {
+        let safe_part = &game.states[target].undecided;
+        let mut part = game.product.predecessor(&state.zone, transition, safe_part);
+        part.intersect(&urgent);
+        if !part.is_empty() {
+            urgent.subtract(&part);
+            not_losing.subtract(&part);
             rules.push(RawRule {
+                state: id,
                 discrete: state.discrete,
-                zone: not_losing,
-                action: RawAction::Wait,
+                zone: part,
+                action: RawAction::Take(transition.id),
             });
         }
     }
-    rules
+    if !not_losing.is_empty() {
+        rules.push(RawRule {
+            state: id,
+            discrete: state.discrete,
+            zone: not_losing,
+            action: RawAction::Wait,
+        });
+    }
 }
 
-pub(crate) fn extract(game: &Game<'_>, budget: &Budget) -> Result<Strategy, UnknownReason> {
-    let (kind, raw) = match game.kind {
-        Kind::Reachability => (StrategyKind::Reachability, None),
-        Kind::Safety => (StrategyKind::Safety, Some(safety_rules(game))),
+/// The states a play that follows the strategy can meet, from `initial`. A rule's points lie in
+/// its own state's decided set (reachability; the undecided one in safety), from which the
+/// environment's moves and the rule's own move lead into their targets' sets, and so to the
+/// targets' rules: the rules of these states are a strategy on their own. `taken(state)` gives
+/// the moves a state's rules take.
+fn reached_states(
+    game: &Game<'_>,
+    initial: StateId,
+    budget: &Budget,
+    mut taken: impl FnMut(StateId) -> Vec<MoveId>,
+) -> Result<Vec<bool>, UnknownReason> {
+    let mut reached = vec![false; game.states.len()];
+    reached[initial] = true;
+    let mut queue = VecDeque::from([initial]);
+    let mut visited: usize = 0;
+    while let Some(id) = queue.pop_front() {
+        visited += 1;
+        if visited.is_multiple_of(256) {
+            budget.check(game.memory_bytes)?;
+        }
+        let moves = taken(id);
+        let state = &game.states[id];
+        let transitions = game.transitions_of(state.discrete);
+        for &(index, target) in state.successors.iter().flatten() {
+            let transition = &transitions[index];
+            if (!transition.controllable || moves.contains(&transition.id)) && !reached[target] {
+                reached[target] = true;
+                queue.push_back(target);
+            }
+        }
+    }
+    Ok(reached)
+}
+
+/// The strategy. With `everywhere`, it covers every state where the controller wins (or does
+/// not lose); otherwise only those a play from `initial` that follows it can meet.
+pub(crate) fn extract(
+    game: &Game<'_>,
+    initial: StateId,
+    everywhere: bool,
+    budget: &Budget,
+) -> Result<Strategy, UnknownReason> {
+    let (kind, safety) = match game.kind {
+        Kind::Reachability => (StrategyKind::Reachability, Vec::new()),
+        Kind::Safety => {
+            let mut rules = Vec::new();
+            if everywhere {
+                for id in 0..game.states.len() {
+                    safety_rules(game, id, &mut rules);
+                }
+            } else {
+                reached_states(game, initial, budget, |id| {
+                    let first = rules.len();
+                    safety_rules(game, id, &mut rules);
+                    let taken = rules[first..].iter().filter_map(|rule| match rule.action {
+                        RawAction::Take(movement) => Some(movement),
+                        RawAction::Wait => None,
+                    });
+                    taken.collect()
+                })?;
+                rules.sort_by_key(|rule| rule.state);
+            }
+            (StrategyKind::Safety, rules)
+        }
     };
-    let raw_rules = raw.as_ref().unwrap_or(&game.rules);
+    let raw_rules: Vec<&RawRule> = match game.kind {
+        Kind::Safety => safety.iter().collect(),
+        Kind::Reachability if everywhere => game.rules.iter().collect(),
+        Kind::Reachability => {
+            let mut moves: HashMap<StateId, Vec<MoveId>> = HashMap::new();
+            for rule in &game.rules {
+                if let RawAction::Take(movement) = rule.action {
+                    moves.entry(rule.state).or_default().push(movement);
+                }
+            }
+            let reached =
+                reached_states(game, initial, budget, |id| moves.remove(&id).unwrap_or_default())?;
+            game.rules.iter().filter(|rule| reached[rule.state]).collect()
+        }
+    };
     // Per discrete state: the merged rules. A rule keeps the points that no earlier rule of
     // another action covers; points an earlier rule of its own action covers may be added
     // again, which keeps the pieces large and the actions' zones disjoint.

@@ -223,12 +223,6 @@ fn always_avoiding_l4_is_won() {
 
             State: ( Main.L2 )
             While you are in (true), wait.
-
-            State: ( Main.goal )
-            While you are in (true), wait.
-
-            State: ( Main.L3 )
-            While you are in (true), wait.
         "#]],
     );
 }
