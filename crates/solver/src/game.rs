@@ -38,8 +38,8 @@ use crate::{Query, Solution, SolveError, SolveOptions, Statistics, Verdict};
 
 pub(crate) type StateId = usize;
 
-/// At most this many states are expanded in a row before the evaluations they queued run, one
-/// more per 512 states in the game. Evaluating after every expansion re-evaluates a predecessor
+/// Before the evaluations they queued run, one state per 512 in the game (at least one, at most
+/// this many) is expanded in a row. Evaluating after every expansion re-evaluates a predecessor
 /// once per new successor; a run lets one evaluation read several (`eb2`, paper profile:
 /// 108,783 evaluations down to 86,476). Small games keep single steps, which decide them after
 /// fewer states.
@@ -411,6 +411,9 @@ impl Game<'_> {
         }
         let zone = self.states[id].zone.clone();
         let count = self.transitions.get(&discrete).map_or(0, Vec::len);
+        // Expanded from here on: a successor that includes the zone (a loop that resets a clock)
+        // must not enlarge this state, whose moves are computed from the zone it has now.
+        self.states[id].successors = Some(Vec::new());
         let mut successors = Vec::new();
         for index in 0..count {
             let (target_discrete, next) = {

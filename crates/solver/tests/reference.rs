@@ -203,3 +203,18 @@ fn most_random_games_are_compared_and_both_verdicts_occur() {
     eprintln!("skip reasons: {skipped:?}");
     assert!(compared.iter().flatten().all(|&n| n >= 20), "{compared:?}");
 }
+
+/// Found by `zones_and_regions_agree`: in `(P0.l0, P1.l1)` the controller's loop `x0 := 0`
+/// leads into a zone that includes the state's own, and that successor used to enlarge the
+/// state while it was being expanded. Its moves were then those of the smaller zone, so at
+/// `x0 == 2` the controller looked stuck and the environment forced to move to the goal: the
+/// zone solver said feasible, but the controller can only wait there, and the environment never
+/// has to move.
+#[test]
+fn a_loop_into_a_larger_zone_does_not_enlarge_the_state_being_expanded() {
+    let (network, query) = random_game(4164277758511566889);
+    let expected = solve_by_regions(&network, &query, 200_000).expect("a small game");
+    assert_eq!(expected, pursue_solver::Verdict::Unfeasible);
+    let solution = solve(&network, &query, SolveOptions::default()).expect("a valid game");
+    assert_eq!(solution.verdict, expected, "{}", pursue_tga::dump::dump(&network));
+}
