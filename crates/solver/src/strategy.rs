@@ -12,6 +12,10 @@
 //! Safety strategies are read off the final losing sets: where delaying may meet a losing point
 //! or an invariant bound, take the first controllable move into the target's non-losing part;
 //! everywhere else in the non-losing part, wait.
+//!
+//! Either way, only the symbolic states that a play following the strategy can reach from the
+//! initial state keep their rules (see [`reached_states`]), unless the caller asks for every
+//! state that can be won.
 
 use std::collections::{HashMap, VecDeque};
 use std::fmt::Write;
