@@ -454,8 +454,8 @@ impl Game<'_> {
             Kind::Safety => self.evaluate_safety(id),
         };
         if let Some(new_part) = grown {
-            let predecessors = self.states[id].predecessors.clone();
-            for predecessor in predecessors {
+            for index in 0..self.states[id].predecessors.len() {
+                let predecessor = self.states[id].predecessors[index];
                 if !self.states[predecessor].queued && self.affects(predecessor, id, &new_part) {
                     self.enqueue_evaluation(predecessor);
                 }
@@ -578,10 +578,9 @@ impl Game<'_> {
         if new_part.is_empty() {
             return None;
         }
-        let discrete = state.discrete;
         self.grow(id, winning, None);
         let grown = new_part.clone();
-        strategy::record_reachability(&mut self.rules, id, discrete, new_part, takes);
+        strategy::record_reachability(&mut self.rules, id, new_part, takes);
         Some(grown)
     }
 

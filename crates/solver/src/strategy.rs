@@ -26,7 +26,7 @@ use serde::Serialize;
 
 use crate::UnknownReason;
 use crate::budget::Budget;
-use crate::explore::{DiscreteId, DiscreteState, Move, MoveId};
+use crate::explore::{DiscreteState, Move, MoveId};
 use crate::game::{Game, Kind, StateId};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -74,7 +74,6 @@ pub(crate) enum RawAction {
 pub(crate) struct RawRule {
     /// The symbolic state whose evaluation found it.
     state: StateId,
-    discrete: DiscreteId,
     zone: Federation,
     action: RawAction,
 }
@@ -83,7 +82,6 @@ pub(crate) struct RawRule {
 pub(crate) fn record_reachability(
     rules: &mut Vec<RawRule>,
     state: StateId,
-    discrete: DiscreteId,
     new_part: Federation,
     takes: Vec<(MoveId, Federation)>,
 ) {
@@ -92,11 +90,11 @@ pub(crate) fn record_reachability(
         let part = unmerged_intersection(&rest, &into_winning);
         if !part.is_empty() {
             rest.subtract(&part);
-            rules.push(RawRule { state, discrete, zone: part, action: RawAction::Take(movement) });
+            rules.push(RawRule { state, zone: part, action: RawAction::Take(movement) });
         }
     }
     if !rest.is_empty() {
-        rules.push(RawRule { state, discrete, zone: rest, action: RawAction::Wait });
+        rules.push(RawRule { state, zone: rest, action: RawAction::Wait });
     }
 }
 
@@ -138,21 +136,11 @@ fn safety_rules(game: &Game<'_>, id: StateId, rules: &mut Vec<RawRule>) {
         if !part.is_empty() {
             urgent.subtract(&part);
             not_losing.subtract(&part);
-            rules.push(RawRule {
-                state: id,
-                discrete: state.discrete,
-                zone: part,
-                action: RawAction::Take(transition.id),
-            });
+            rules.push(RawRule { state: id, zone: part, action: RawAction::Take(transition.id) });
         }
     }
     if !not_losing.is_empty() {
-        rules.push(RawRule {
-            state: id,
-            discrete: state.discrete,
-            zone: not_losing,
-            action: RawAction::Wait,
-        });
+        rules.push(RawRule { state: id, zone: not_losing, action: RawAction::Wait });
     }
 }
 
@@ -245,7 +233,7 @@ pub(crate) fn extract(
         if number % 256 == 255 {
             budget.check(game.memory_bytes)?;
         }
-        let rules = &mut merged[rule.discrete.0 as usize];
+        let rules = &mut merged[game.states[rule.state].discrete.0 as usize];
         let mut zone = rule.zone.clone();
         for (action, covered) in rules.iter() {
             if *action != rule.action {

@@ -360,7 +360,22 @@ impl Dbm {
     /// Compares the two zones as sets in one pass over the matrices.
     pub fn relation(&self, other: &Dbm) -> Relation {
         self.check_same_dim(other);
-        relation(&self.bounds, &other.bounds)
+        match (self.is_empty(), other.is_empty()) {
+            (true, true) => return Relation::Equal,
+            (true, false) => return Relation::Subset,
+            (false, true) => return Relation::Superset,
+            (false, false) => {}
+        }
+        // Without early exits the comparisons vectorise, which is faster at these sizes.
+        let pairs = self.bounds.iter().zip(other.bounds.iter());
+        let (subset, superset) =
+            pairs.fold((true, true), |(sub, sup), (a, b)| (sub & (a <= b), sup & (a >= b)));
+        match (subset, superset) {
+            (true, true) => Relation::Equal,
+            (true, false) => Relation::Subset,
+            (false, true) => Relation::Superset,
+            (false, false) => Relation::Different,
+        }
     }
 
     /// Whether `self ⊆ other`.
@@ -667,27 +682,6 @@ impl Dbm {
 
     pub(crate) fn check_same_dim(&self, other: &Dbm) {
         assert_eq!(self.dim, other.dim, "zones of different dimensions");
-    }
-}
-
-/// The relation of two canonical (or canonically empty) matrices of the same dimension.
-fn relation(mine: &[i32], theirs: &[i32]) -> Relation {
-    match (mine[0] != LE_ZERO, theirs[0] != LE_ZERO) {
-        (true, true) => return Relation::Equal,
-        (true, false) => return Relation::Subset,
-        (false, true) => return Relation::Superset,
-        (false, false) => {}
-    }
-    // Without early exits the comparisons vectorise, which is faster at these sizes.
-    let (subset, superset) = mine
-        .iter()
-        .zip(theirs)
-        .fold((true, true), |(sub, sup), (a, b)| (sub & (a <= b), sup & (a >= b)));
-    match (subset, superset) {
-        (true, true) => Relation::Equal,
-        (true, false) => Relation::Subset,
-        (false, true) => Relation::Superset,
-        (false, false) => Relation::Different,
     }
 }
 

@@ -414,7 +414,6 @@ impl fmt::Debug for Federation {
     }
 }
 
-/// A DBM of the bad set with what Pred_t needs of it, computed once per call.
 /// A DBM of the bad set, with what `Pred_t` needs of it, computed when first needed: most bad
 /// DBMs miss most good ones.
 struct BadZone<'a> {
