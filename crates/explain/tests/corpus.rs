@@ -108,12 +108,11 @@ fn unfeasible_corpus_models_are_explained() {
           so `if newBox then done within 30` is violated at 6: done had not followed newBox (at 1.5), and the controller had no better move than into lose [35:12]
         === eb2-experimental (original)
         counterexample (the environment wins whatever the controller does):
-          1. at 1.5: human (environment) does callBot at office [20:7]
+          1. at 1.5: bin (environment) moves from trashRoom to hallway [11:1]
+          2. at 5.5: human (environment) does callBot at office [20:7]
                and the deadline of `if callBot then officeClean within 40` starts
-          2. at 1.5: bin (environment) moves from trashRoom to hallway [11:1]
-          3. at 6.5: human (environment) starts wait at office [21:7]
-          4. at 18.5: the controller gives up `if callBot then officeClean within 40` (the original encoding's unguarded edge into lose) [47:12]
-          so `if callBot then officeClean within 40` is violated at 18.5: officeClean had not followed callBot (at 1.5), and the controller had no better move than into lose [47:12]
+          3. at 18.5: the controller gives up `if callBot then officeClean within 40` (the original encoding's unguarded edge into lose) [47:12]
+          so `if callBot then officeClean within 40` is violated at 18.5: officeClean had not followed callBot (at 5.5), and the controller had no better move than into lose [47:12]
     "#]].assert_eq(&out);
 }
 

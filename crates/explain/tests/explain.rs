@@ -194,9 +194,7 @@ objective: do catch
               7. at 8: thief (environment) moves from a to b [3:1]
               8. at 9.5: cop (controller) moves from a to b [3:1]
               9. at 10.5: thief (environment) arrives at b from a [3:1]
-              10. at 12: cop (controller) arrives at b from a [3:1]
-              11. at 12: thief (environment) moves from b to a [3:1]
-              so the environment can repeat the steps after step 3 forever, and `do catch` is never achieved [7:12]
+              so the environment can repeat the steps after step 1 forever, and `do catch` is never achieved [7:12]
         "#]],
     );
 }

@@ -27,7 +27,7 @@
 use std::collections::{HashMap, VecDeque};
 
 use pursue_tga::Network;
-use pursue_zones::{Bound, Dbm, Federation, Relation};
+use pursue_zones::{Bound, Dbm, Federation};
 
 use crate::budget::{Budget, Progress};
 use crate::counterexample;
@@ -75,6 +75,9 @@ pub(crate) struct State {
     /// Decided entirely when created: never expanded.
     terminal: bool,
     queued: bool,
+    /// Its zone grew after it was expanded: its successors are those of the old zone until it
+    /// is expanded again.
+    stale: bool,
     /// Its expansion was skipped because every predecessor was decided entirely; it is queued
     /// again when a predecessor that is not appears.
     deferred: bool,
@@ -107,6 +110,10 @@ pub(crate) struct Game<'n> {
     peak_memory_bytes: u64,
     /// See [`SolveOptions::time_locks_are_safe`].
     time_locks_are_safe: bool,
+    /// The state whose successors are being computed, which must not grow meanwhile.
+    expanding: Option<StateId>,
+    /// Expanded states whose zone grew, expanded again.
+    reopened: usize,
 }
 
 pub(crate) fn solve(
@@ -148,6 +155,8 @@ pub(crate) fn solve(
         memory_bytes: 0,
         peak_memory_bytes: 0,
         time_locks_are_safe: options.time_locks_are_safe,
+        expanding: None,
+        reopened: 0,
     };
     let initial_discrete = game.product.initial()?;
     let dim = game.product.dim;
@@ -156,6 +165,7 @@ pub(crate) fn solve(
         return Err(SolveError::Invalid("the initial state violates its invariant".to_string()));
     }
     let initial = game.state(initial_discrete, initial_zone)?;
+    debug_assert_eq!(initial, 0, "`expand` knows the initial state as state 0");
     let origin = vec![0_i64; dim - 1];
 
     let mut steps: u64 = 0;
@@ -229,6 +239,7 @@ pub(crate) fn solve(
         discrete_states: game.product.discrete_states.len(),
         evaluations: game.evaluations,
         enlarged_states: game.enlarged,
+        reexpanded_states: game.reopened,
         pruned_states: game.states.iter().filter(|s| s.deferred).count(),
         elapsed: budget.elapsed(),
         peak_memory_bytes: game.peak_memory_bytes,
@@ -271,31 +282,31 @@ impl Game<'_> {
         Ok((goal, unsafe_part))
     }
 
-    /// The state `(discrete, zone)`, created (and queued for expansion) when new.
+    /// The state of `discrete` whose zone includes `zone`: an existing one, one grown into the
+    /// convex hull of its zone and `zone`, or a new one (queued for expansion).
+    ///
+    /// Every discrete state has one symbolic state, except while that state is being expanded,
+    /// whose moves are computed from the zone it has: a loop into a zone it does not include
+    /// then starts a second one. The merge is sound and complete because winning (and losing)
+    /// sets are sets of concrete states, computed exactly inside each zone, and every concrete
+    /// successor of every stored point still lies in a stored state: the fixpoint over the
+    /// stored states is the game's own on the points they hold, the initial one among them. The
+    /// hull may hold points no play reaches; their successors are explored like any others
+    /// (docs/solver.md).
     fn state(&mut self, discrete: DiscreteId, zone: Dbm) -> Result<StateId, SolveError> {
-        if let Some(siblings) = self.by_discrete.get(&discrete) {
-            // A move into a zone that an existing state of the same discrete state includes goes
-            // to that state. Sound and complete: winning (and losing) sets are sets of concrete
-            // states, and every concrete successor still lies in some successor state
-            // (docs/solver.md). Failing that, a state not expanded yet whose zone the new one
-            // includes grows into it: nothing has been derived from its zone but the sets its
-            // predecessors read, which only grow.
-            let mut grows = None;
-            for &sibling in siblings {
-                match zone.relation(&self.states[sibling].zone) {
-                    Relation::Equal | Relation::Subset => return Ok(sibling),
-                    Relation::Superset
-                        if grows.is_none() && self.states[sibling].successors.is_none() =>
-                    {
-                        grows = Some(sibling);
-                    }
-                    _ => {}
-                }
+        let siblings = self.by_discrete.get(&discrete).map_or(&[][..], Vec::as_slice);
+        if let Some(&id) = siblings.iter().find(|&&s| zone.is_subset_of(&self.states[s].zone)) {
+            return Ok(id);
+        }
+        if let Some(&id) = siblings.iter().find(|&&s| Some(s) != self.expanding) {
+            let hull = self.states[id].zone.convex_hull(&zone);
+            let hull = self.product.close_under_delay(discrete, hull);
+            if self.states[id].successors.is_none() {
+                self.enlarge(id, hull)?;
+            } else {
+                self.reopen(id, hull)?;
             }
-            if let Some(id) = grows {
-                self.enlarge(id, zone)?;
-                return Ok(id);
-            }
+            return Ok(id);
         }
         let state = self.fresh(discrete, zone)?;
         let id = self.states.len();
@@ -327,6 +338,46 @@ impl Game<'_> {
         // The predecessors need no new evaluation: their moves lead into the old zone, where
         // the decided set (goal or unsafe points, as the state was never evaluated) is the same.
         self.enlarged += 1;
+        Ok(())
+    }
+
+    /// Replaces the zone of an expanded state by a larger one and queues it for expansion
+    /// again. What was decided stays decided: those points win (or lose) whatever else the
+    /// state holds. The old successors stay until the new ones are known; they cover the old
+    /// zone, where the rules found so far apply, and the state is not evaluated meanwhile.
+    fn reopen(&mut self, id: StateId, zone: Dbm) -> Result<(), SolveError> {
+        let discrete = self.states[id].discrete;
+        let mut grown = self.fresh(discrete, zone)?;
+        let old_bytes = self.state_bytes(&self.states[id]);
+        let old = &mut self.states[id];
+        let waiting = old.stale || old.deferred;
+        grown.predecessors = std::mem::take(&mut old.predecessors);
+        grown.successors = old.successors.take();
+        grown.stale = true;
+        grown.deferred = old.deferred;
+        grown.queued = old.queued;
+        if self.kind == Kind::Safety {
+            // The new zone's unsafe points are lost from the start, like the old zone's.
+            let mut unsafe_part = grown.decided.clone();
+            unsafe_part.subtract(&old.decided);
+            grown.layers = std::mem::take(&mut old.layers);
+            if !unsafe_part.is_empty() {
+                grown.layers.insert(0, (0, unsafe_part));
+            }
+        }
+        let mut decided = std::mem::replace(&mut old.decided, Federation::empty(1));
+        decided.union(&grown.decided);
+        decided.reduce();
+        grown.undecided = Federation::from(grown.zone.clone());
+        grown.undecided.subtract(&decided);
+        grown.decided = decided;
+        self.account(self.state_bytes(&grown), old_bytes);
+        let terminal = grown.terminal;
+        self.states[id] = grown;
+        if !waiting && !terminal {
+            self.expand_queue.push_back(id);
+        }
+        self.reopened += 1;
         Ok(())
     }
 
@@ -381,18 +432,21 @@ impl Game<'_> {
             fixed: None,
             terminal,
             queued: false,
+            stale: false,
             deferred: false,
         })
     }
 
     fn expand(&mut self, id: StateId) -> Result<(), SolveError> {
         let state = &self.states[id];
-        if state.successors.is_some() || state.terminal {
+        if (state.successors.is_some() && !state.stale) || state.terminal {
             return Ok(());
         }
         // Only the points a predecessor has not decided yet can reach this state in a play
-        // that matters; when there is none, what lies beyond cannot change the verdict.
-        if !state.predecessors.is_empty()
+        // that matters; when there is none, what lies beyond cannot change the verdict. The
+        // initial state (state 0) is reached without a predecessor.
+        if id != 0
+            && !state.predecessors.is_empty()
             && state.predecessors.iter().all(|&p| self.states[p].undecided.is_empty())
         {
             self.states[id].deferred = true;
@@ -411,9 +465,12 @@ impl Game<'_> {
         }
         let zone = self.states[id].zone.clone();
         let count = self.transitions.get(&discrete).map_or(0, Vec::len);
-        // Expanded from here on: a successor that includes the zone (a loop that resets a clock)
-        // must not enlarge this state, whose moves are computed from the zone it has now.
-        self.states[id].successors = Some(Vec::new());
+        // A successor that includes the zone (a loop that resets a clock) must not enlarge this
+        // state, whose moves are computed from the zone it has now.
+        self.expanding = Some(id);
+        if let Some(stale) = self.states[id].successors.take() {
+            self.account(0, (stale.len() * 16) as u64);
+        }
         let mut successors = Vec::new();
         for index in 0..count {
             let (target_discrete, next) = {
@@ -433,21 +490,27 @@ impl Game<'_> {
                 predecessors.push(id);
             }
         }
+        self.expanding = None;
         self.account((successors.len() * 16) as u64, 0);
         self.states[id].successors = Some(successors);
+        self.states[id].stale = false;
         self.enqueue_evaluation(id);
         Ok(())
     }
 
     fn enqueue_evaluation(&mut self, id: StateId) {
         let state = &mut self.states[id];
-        if !state.queued && state.successors.is_some() {
+        if !state.queued && state.successors.is_some() && !state.stale {
             state.queued = true;
             self.evaluate_queue.push_back(id);
         }
     }
 
     fn evaluate(&mut self, id: StateId) -> Result<(), SolveError> {
+        // Grown since it was queued: evaluated once its new successors are known.
+        if self.states[id].stale {
+            return Ok(());
+        }
         self.evaluations += 1;
         let grown = match self.kind {
             Kind::Reachability => self.evaluate_reachability(id),

@@ -141,8 +141,10 @@ pub struct Statistics {
     pub discrete_states: usize,
     /// Re-evaluations of a state's winning (or losing) set.
     pub evaluations: usize,
-    /// States that grew, before their expansion, into a larger zone that reached them.
+    /// Times a state grew, before its expansion, into the hull of its zone and a successor's.
     pub enlarged_states: usize,
+    /// Times an expanded state grew so, and was expanded again.
+    pub reexpanded_states: usize,
     /// States never expanded, since every move into them came from a decided point.
     pub pruned_states: usize,
     pub elapsed: Duration,

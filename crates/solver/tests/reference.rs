@@ -218,3 +218,18 @@ fn a_loop_into_a_larger_zone_does_not_enlarge_the_state_being_expanded() {
     let solution = solve(&network, &query, SolveOptions::default()).expect("a valid game");
     assert_eq!(solution.verdict, expected, "{}", pursue_tga::dump::dump(&network));
 }
+
+/// Found by `zones_and_regions_agree` once states grew into convex hulls: the initial state
+/// grew after its expansion, through a move back into it, and was queued for a new expansion.
+/// By then both its predecessors were lost entirely, so its expansion was skipped, as for a
+/// state that no play which matters reaches, and the old moves stayed. But the initial state
+/// is reached from the start, and the environment wins from the new part of its zone.
+#[test]
+fn the_initial_state_is_expanded_again_after_it_grows() {
+    let (network, query) = random_game(6092609502910931649);
+    let expected = solve_by_regions(&network, &query, 200_000).expect("a small game");
+    assert_eq!(expected, pursue_solver::Verdict::Unfeasible);
+    let solution = solve(&network, &query, SolveOptions::default()).expect("a valid game");
+    assert_eq!(solution.verdict, expected, "{}", pursue_tga::dump::dump(&network));
+    assert!(solution.statistics.reexpanded_states > 0);
+}

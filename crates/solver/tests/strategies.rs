@@ -67,7 +67,7 @@ fn an_uncontrollable_trigger_must_be_answered_in_time() {
             Strategy to avoid losing:
 
             State: ( caller.a server.a obj.idle ) Pcaller=1 Pserver=1
-            While you are in (Cserver<=Ccaller && Cserver<=Cobj), wait.
+            While you are in (Cserver<=Ccaller), wait.
 
             State: ( caller.a server.a obj.atRisk ) Pcaller=1 Pserver=1
             When you are in (Ccaller<=5 && 1<Cserver && Ccaller==Cobj && Ccaller<=Cserver) || (Cobj<=5 && Ccaller-Cobj<-1 && Cobj<=Cserver), take transition server.a->server.a { Cserver > 1, serve!, Cserver := 0 } obj.atRisk->obj.idle { 1, serve?, 1 }

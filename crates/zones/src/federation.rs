@@ -163,13 +163,15 @@ impl Federation {
     /// `self \ zone`.
     pub fn subtract_dbm(&mut self, zone: &Dbm) {
         assert_eq!(zone.dim(), self.dim, "zones of different dimensions");
-        if zone.is_empty() || !self.intersects_dbm(zone) {
+        // The DBMs `zone` misses stay as they are, and need no pruning against each other: they
+        // were pruned before. Only the pieces of the others are tested.
+        let cut: Vec<Dbm> = self.dbms.extract_if(.., |dbm| dbm.intersects(zone)).collect();
+        if cut.is_empty() {
             return;
         }
         let constraints = zone.minimal_constraints();
-        let old = std::mem::take(&mut self.dbms);
         let mut pieces = Vec::new();
-        for dbm in old {
+        for dbm in cut {
             pieces.clear();
             dbm.subtract_into(zone, &constraints, &mut pieces);
             for piece in pieces.drain(..) {

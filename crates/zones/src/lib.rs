@@ -42,8 +42,9 @@
 //! # Federations
 //!
 //! A [`Federation`] is a union of non-empty canonical DBMs in which no DBM includes another.
-//! It offers union (with inclusion pruning), intersection, subtraction (each DBM minus a DBM is
-//! split along the subtrahend's minimal constraints into disjoint pieces), complement, `up`,
+//! It offers union (with inclusion pruning), intersection, subtraction (each DBM the subtrahend
+//! meets is split along the subtrahend's minimal constraints into disjoint pieces, and only the
+//! pieces are tested for inclusion: the DBMs it misses stay as they are), complement, `up`,
 //! `down`, `free`, `reset`, `constrain`, exact inclusion and equality as sets, and
 //! [`Federation::reduce`], which merges pairs of DBMs whose union is convex.
 //!
