@@ -204,6 +204,17 @@ fn most_random_games_are_compared_and_both_verdicts_occur() {
     assert!(compared.iter().flatten().all(|&n| n >= 20), "{compared:?}");
 }
 
+/// Solves the random game of `seed` both ways; the region solver must say unfeasible (as it
+/// did when the seed was found), and the zone solver must agree.
+fn check_unfeasible(seed: u64) -> pursue_solver::Statistics {
+    let (network, query) = random_game(seed);
+    let expected = solve_by_regions(&network, &query, 200_000).expect("a small game");
+    assert_eq!(expected, pursue_solver::Verdict::Unfeasible);
+    let solution = solve(&network, &query, SolveOptions::default()).expect("a valid game");
+    assert_eq!(solution.verdict, expected, "{}", pursue_tga::dump::dump(&network));
+    solution.statistics
+}
+
 /// Found by `zones_and_regions_agree`: in `(P0.l0, P1.l1)` the controller's loop `x0 := 0`
 /// leads into a zone that includes the state's own, and that successor used to enlarge the
 /// state while it was being expanded. Its moves were then those of the smaller zone, so at
@@ -212,11 +223,7 @@ fn most_random_games_are_compared_and_both_verdicts_occur() {
 /// has to move.
 #[test]
 fn a_loop_into_a_larger_zone_does_not_enlarge_the_state_being_expanded() {
-    let (network, query) = random_game(4164277758511566889);
-    let expected = solve_by_regions(&network, &query, 200_000).expect("a small game");
-    assert_eq!(expected, pursue_solver::Verdict::Unfeasible);
-    let solution = solve(&network, &query, SolveOptions::default()).expect("a valid game");
-    assert_eq!(solution.verdict, expected, "{}", pursue_tga::dump::dump(&network));
+    check_unfeasible(4164277758511566889);
 }
 
 /// Found by `zones_and_regions_agree` once states grew into convex hulls: the initial state
@@ -226,10 +233,5 @@ fn a_loop_into_a_larger_zone_does_not_enlarge_the_state_being_expanded() {
 /// is reached from the start, and the environment wins from the new part of its zone.
 #[test]
 fn the_initial_state_is_expanded_again_after_it_grows() {
-    let (network, query) = random_game(6092609502910931649);
-    let expected = solve_by_regions(&network, &query, 200_000).expect("a small game");
-    assert_eq!(expected, pursue_solver::Verdict::Unfeasible);
-    let solution = solve(&network, &query, SolveOptions::default()).expect("a valid game");
-    assert_eq!(solution.verdict, expected, "{}", pursue_tga::dump::dump(&network));
-    assert!(solution.statistics.reexpanded_states > 0);
+    assert!(check_unfeasible(6092609502910931649).reexpanded_states > 0);
 }
