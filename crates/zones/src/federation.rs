@@ -266,7 +266,9 @@ impl Federation {
     /// merges. The set does not change; the number of DBMs never grows.
     ///
     /// One pass suffices: each DBM is tried against every other after its last change, and a
-    /// merge is symmetric, so every pair has been tried in its current form at the end.
+    /// merge is symmetric, so every pair has been tried in its current form at the end. A DBM
+    /// that has not changed is tried only against the DBMs after it (those before it tried it
+    /// when their turn came), so removals keep the order.
     pub fn reduce(&mut self) {
         if self.dbms.len() < 2 {
             return;
@@ -276,7 +278,7 @@ impl Federation {
         let mut constraints: Vec<Option<Vec<Constraint>>> = vec![None; self.dbms.len()];
         let mut i = 0;
         while i < self.dbms.len() {
-            let mut j = 0;
+            let mut j = i + 1;
             while j < self.dbms.len() {
                 if j == i || !self.dbms[i].touches(&self.dbms[j]) {
                     j += 1;
@@ -294,16 +296,16 @@ impl Federation {
                 let mut k = 0;
                 while k < self.dbms.len() {
                     if k != i && self.dbms[k].is_subset_of(&self.dbms[i]) {
-                        let last = self.dbms.len() - 1;
-                        self.dbms.swap_remove(k);
-                        constraints.swap_remove(k);
-                        if i == last {
-                            i = k;
+                        self.dbms.remove(k);
+                        constraints.remove(k);
+                        if k < i {
+                            i -= 1;
                         }
                     } else {
                         k += 1;
                     }
                 }
+                // The hull is new: it is tried against every other DBM.
                 j = 0;
             }
             i += 1;
