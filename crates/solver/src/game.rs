@@ -78,6 +78,10 @@ pub(crate) struct State {
     /// Its zone grew after it was expanded: its successors are those of the old zone until it
     /// is expanded again.
     stale: bool,
+    /// It was expanded again. A move may then lead into the other state of its target's
+    /// discrete state, which may not have decided the same points yet, so what the state had
+    /// decided is kept explicitly (see `evaluate_reachability`).
+    reexpanded: bool,
     /// Its expansion was skipped because every predecessor was decided entirely; it is queued
     /// again when a predecessor that is not appears.
     deferred: bool,
@@ -354,6 +358,7 @@ impl Game<'_> {
         grown.predecessors = std::mem::take(&mut old.predecessors);
         grown.successors = old.successors.take();
         grown.stale = true;
+        grown.reexpanded = true;
         grown.deferred = old.deferred;
         grown.queued = old.queued;
         if self.kind == Kind::Safety {
@@ -433,6 +438,7 @@ impl Game<'_> {
             terminal,
             queued: false,
             stale: false,
+            reexpanded: false,
             deferred: false,
         })
     }
@@ -631,10 +637,11 @@ impl Game<'_> {
             forced.intersect(&environment_into_winning);
             good.union(&forced);
         }
-        bad.subtract(&state.goal);
+        // Points already winning stay so: they are in `good`, and out of `bad`. For a state
+        // expanded once, `bad` shrinks with the targets' W anyway.
+        bad.subtract(if state.reexpanded { &state.decided } else { &state.goal });
         let winning = good.predt_restricted(&bad, zone);
-        // W only grows (`good` grows and `bad` shrinks with the targets' W), so `winning`
-        // already holds it, and what is new is undecided.
+        // So W only grows, `winning` already holds it, and what is new is undecided.
         debug_assert!(state.decided.is_subset_of(&winning));
         let mut new_part = winning.clone();
         new_part.intersect(&state.undecided);
@@ -664,7 +671,8 @@ impl Game<'_> {
         let transitions = &self.transitions[&state.discrete];
         let Some(fixed) = &state.fixed else { return None };
         let mut good = fixed.stuck.clone();
-        let mut bad = state.bad.clone();
+        // Points already losing stay so (see `evaluate_reachability`); `decided` holds `bad`.
+        let mut bad = if state.reexpanded { state.decided.clone() } else { state.bad.clone() };
         for &(index, target) in state.successors.iter().flatten() {
             let transition = &transitions[index];
             let target = &self.states[target];
