@@ -694,15 +694,17 @@ impl Game<'_> {
             controller_wins.union(&forever);
         }
         controller_wins.reduce();
-        let mut losing = Federation::from(zone.clone());
-        losing.subtract(&controller_wins);
-        // L only grows, as W does in `evaluate_reachability`, so what is new is undecided.
-        debug_assert!(state.decided.is_subset_of(&losing));
-        let mut new_part = losing.clone();
-        new_part.intersect(&state.undecided);
+        // L only grows, as W does in `evaluate_reachability`: the controller wins only where it
+        // was undecided, and what is new is the rest of the undecided part.
+        debug_assert!(!controller_wins.intersects(&state.decided));
+        let mut new_part = state.undecided.clone();
+        new_part.subtract(&controller_wins);
         if new_part.is_empty() {
             return None;
         }
+        new_part.reduce();
+        let mut losing = Federation::from(zone.clone());
+        losing.subtract(&controller_wins);
         self.account(federation_bytes(&new_part), 0);
         let rank = self.evaluations;
         self.states[id].layers.push((rank, new_part.clone()));
