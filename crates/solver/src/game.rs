@@ -641,13 +641,15 @@ impl Game<'_> {
         // expanded once, `bad` shrinks with the targets' W anyway.
         bad.subtract(if state.reexpanded { &state.decided } else { &state.goal });
         let winning = good.predt_restricted(&bad, zone);
-        // So W only grows, `winning` already holds it, and what is new is undecided.
+        // So W only grows, `winning` already holds it, and what is new is `winning \ W`, which
+        // one subtraction and a merge give for less than a pairwise intersection with `zone \ W`.
         debug_assert!(state.decided.is_subset_of(&winning));
         let mut new_part = winning.clone();
-        new_part.intersect(&state.undecided);
+        new_part.subtract(&state.decided);
         if new_part.is_empty() {
             return None;
         }
+        new_part.reduce();
         self.grow(id, winning, None);
         let grown = new_part.clone();
         strategy::record_reachability(&mut self.rules, id, new_part, takes);
