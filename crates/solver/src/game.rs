@@ -6,7 +6,7 @@
 //!
 //! ```text
 //! Good = W[S] ∪ ⋃_c Pre_c(W[T]) ∪ Forced
-//! Bad  = (⋃_u Pre_u(T \ W[T]) ∪ (Z ∩ ¬safe ∩ ¬goal)) \ goal
+//! Bad  = (⋃_u Pre_u(T \ W[T]) ∪ (Z ∩ ¬safe ∩ ¬goal)) \ W[S]
 //! W[S] = (Z ∩ goal) ∪ Pred_t(Good, Bad) ∩ Z
 //! Forced = (Lock \ ⋃_c Pre_c(T)) ∩ ⋃_u Pre_u(W[T])
 //! ```
@@ -14,7 +14,7 @@
 //! Safety `A[] safe`, dually (§2.4):
 //!
 //! ```text
-//! Bad  = (Z ∩ ¬safe) ∪ ⋃_u Pre_u(L[T])
+//! Bad  = L[S] ∪ ⋃_u Pre_u(L[T])            (L[S] holds Z ∩ ¬safe)
 //! Good = ⋃_c Pre_c(T \ L[T]) ∪ (Lock \ ⋃_c Pre_c(T))
 //! L[S] = Z \ (Pred_t(Good, Bad) ∪ (Z \ Bad↓ if the invariant bounds no clock))
 //! ```
@@ -78,10 +78,6 @@ pub(crate) struct State {
     /// Its zone grew after it was expanded: its successors are those of the old zone until it
     /// is expanded again.
     stale: bool,
-    /// It was expanded again. A move may then lead into the other state of its target's
-    /// discrete state, which may not have decided the same points yet, so what the state had
-    /// decided is kept explicitly (see `evaluate_reachability`).
-    reexpanded: bool,
     /// Its expansion was skipped because every predecessor was decided entirely; it is queued
     /// again when a predecessor that is not appears.
     deferred: bool,
@@ -305,11 +301,7 @@ impl Game<'_> {
         if let Some(&id) = siblings.iter().find(|&&s| Some(s) != self.expanding) {
             let hull = self.states[id].zone.convex_hull(&zone);
             let hull = self.product.close_under_delay(discrete, hull);
-            if self.states[id].successors.is_none() {
-                self.enlarge(id, hull)?;
-            } else {
-                self.reopen(id, hull)?;
-            }
+            self.widen(id, hull)?;
             return Ok(id);
         }
         let state = self.fresh(discrete, zone)?;
@@ -324,65 +316,54 @@ impl Game<'_> {
         Ok(id)
     }
 
-    /// Replaces the zone of an unexpanded state by a larger one.
-    fn enlarge(&mut self, id: StateId, zone: Dbm) -> Result<(), SolveError> {
+    /// Replaces a state's zone by a larger one; its derived sets are computed again.
+    ///
+    /// An unexpanded state has derived nothing from its zone but its goal (unsafe) points, which
+    /// the new zone's include. An expanded state keeps what it decided (those points win, or
+    /// lose, whatever else the state holds) and its old successors until it is expanded again:
+    /// they cover the old zone, where the rules found so far apply, and it is not evaluated
+    /// meanwhile. Either way the predecessors need no new evaluation: their moves lead into the
+    /// old zone, where the decided set has not changed.
+    fn widen(&mut self, id: StateId, zone: Dbm) -> Result<(), SolveError> {
         let discrete = self.states[id].discrete;
         let mut grown = self.fresh(discrete, zone)?;
         let old_bytes = self.state_bytes(&self.states[id]);
         let old = &mut self.states[id];
+        let expanded = old.successors.is_some();
+        // Already waiting for its expansion: in the queue, or deferred until the expansion that
+        // reaches it queues it (`expand`).
+        let waiting = old.deferred || if expanded { old.stale } else { !old.terminal };
         grown.predecessors = std::mem::take(&mut old.predecessors);
-        let (was_terminal, terminal) = (old.terminal, grown.terminal);
-        let was_deferred = old.deferred;
-        self.account(self.state_bytes(&grown), old_bytes);
-        self.states[id] = grown;
-        // A deferred state grows only for a predecessor being expanded, which is not decided.
-        if (was_terminal || was_deferred) && !terminal {
-            self.expand_queue.push_back(id);
-        }
-        // The predecessors need no new evaluation: their moves lead into the old zone, where
-        // the decided set (goal or unsafe points, as the state was never evaluated) is the same.
-        self.enlarged += 1;
-        Ok(())
-    }
-
-    /// Replaces the zone of an expanded state by a larger one and queues it for expansion
-    /// again. What was decided stays decided: those points win (or lose) whatever else the
-    /// state holds. The old successors stay until the new ones are known; they cover the old
-    /// zone, where the rules found so far apply, and the state is not evaluated meanwhile.
-    fn reopen(&mut self, id: StateId, zone: Dbm) -> Result<(), SolveError> {
-        let discrete = self.states[id].discrete;
-        let mut grown = self.fresh(discrete, zone)?;
-        let old_bytes = self.state_bytes(&self.states[id]);
-        let old = &mut self.states[id];
-        let waiting = old.stale || old.deferred;
-        grown.predecessors = std::mem::take(&mut old.predecessors);
-        grown.successors = old.successors.take();
-        grown.stale = true;
-        grown.reexpanded = true;
         grown.deferred = old.deferred;
-        grown.queued = old.queued;
-        if self.kind == Kind::Safety {
-            // The new zone's unsafe points are lost from the start, like the old zone's.
-            let mut unsafe_part = grown.decided.clone();
-            unsafe_part.subtract(&old.decided);
-            grown.layers = std::mem::take(&mut old.layers);
-            if !unsafe_part.is_empty() {
-                grown.layers.insert(0, (0, unsafe_part));
+        if expanded {
+            grown.successors = old.successors.take();
+            grown.stale = true;
+            grown.queued = old.queued;
+            if self.kind == Kind::Safety {
+                // The new zone's unsafe points are lost from the start, like the old zone's.
+                let mut unsafe_part = grown.decided.clone();
+                unsafe_part.subtract(&old.decided);
+                grown.layers = std::mem::take(&mut old.layers);
+                if !unsafe_part.is_empty() {
+                    grown.layers.insert(0, (0, unsafe_part));
+                }
             }
+            let mut decided = std::mem::replace(&mut old.decided, Federation::empty(1));
+            decided.union(&grown.decided);
+            decided.reduce();
+            grown.undecided = Federation::from(grown.zone.clone());
+            grown.undecided.subtract(&decided);
+            grown.decided = decided;
+            self.reopened += 1;
+        } else {
+            self.enlarged += 1;
         }
-        let mut decided = std::mem::replace(&mut old.decided, Federation::empty(1));
-        decided.union(&grown.decided);
-        decided.reduce();
-        grown.undecided = Federation::from(grown.zone.clone());
-        grown.undecided.subtract(&decided);
-        grown.decided = decided;
         self.account(self.state_bytes(&grown), old_bytes);
         let terminal = grown.terminal;
         self.states[id] = grown;
         if !waiting && !terminal {
             self.expand_queue.push_back(id);
         }
-        self.reopened += 1;
         Ok(())
     }
 
@@ -438,7 +419,6 @@ impl Game<'_> {
             terminal,
             queued: false,
             stale: false,
-            reexpanded: false,
             deferred: false,
         })
     }
@@ -637,9 +617,10 @@ impl Game<'_> {
             forced.intersect(&environment_into_winning);
             good.union(&forced);
         }
-        // Points already winning stay so: they are in `good`, and out of `bad`. For a state
-        // expanded once, `bad` shrinks with the targets' W anyway.
-        bad.subtract(if state.reexpanded { &state.decided } else { &state.goal });
+        // Points already winning stay so: they are in `good`, and out of `bad`. The targets' W
+        // only grow, but after a new expansion a move may lead into the other state of its
+        // target's discrete state, which need not have decided the same points.
+        bad.subtract(&state.decided);
         let winning = good.predt_restricted(&bad, zone);
         // So W only grows, `winning` already holds it, and what is new is `winning \ W`, which
         // one subtraction and a merge give for less than a pairwise intersection with `zone \ W`.
@@ -673,8 +654,8 @@ impl Game<'_> {
         let transitions = &self.transitions[&state.discrete];
         let Some(fixed) = &state.fixed else { return None };
         let mut good = fixed.stuck.clone();
-        // Points already losing stay so (see `evaluate_reachability`); `decided` holds `bad`.
-        let mut bad = if state.reexpanded { state.decided.clone() } else { state.bad.clone() };
+        // Points already losing stay so (see `evaluate_reachability`); L holds the unsafe points.
+        let mut bad = state.decided.clone();
         for &(index, target) in state.successors.iter().flatten() {
             let transition = &transitions[index];
             let target = &self.states[target];
