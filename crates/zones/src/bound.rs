@@ -142,6 +142,13 @@ pub(crate) fn add_raw(a: i32, b: i32) -> i32 {
     if a == INFINITY || b == INFINITY { INFINITY } else { a + b - ((a | b) & 1) }
 }
 
+/// Whether `a + b` is tighter than `≤ 0` (a negative cycle of two edges). In 64 bits an
+/// infinite bound makes the sum huge, so no test for infinity is needed.
+#[inline]
+pub(crate) fn sum_is_negative(a: i32, b: i32) -> bool {
+    i64::from(a) + i64::from(b) - i64::from((a | b) & 1) < i64::from(LE_ZERO)
+}
+
 /// Negation of a finite raw bound: `≤ c` becomes `< -c` and `< c` becomes `≤ -c`.
 #[inline]
 pub(crate) fn negate_raw(raw: i32) -> i32 {

@@ -4,6 +4,7 @@ use std::fmt;
 
 use crate::bound::{
     Bound, INFINITY, LE_ZERO, LT_ZERO, add_raw, admits_scaled, negate_raw, raw_constant,
+    sum_is_negative,
 };
 use crate::print::ZoneDisplay;
 
@@ -331,10 +332,11 @@ impl Dbm {
         }
         // For canonical DBMs a negative cycle through both exists iff one of length 2 does.
         let n = self.dim;
+        let (mine, theirs) = (&self.bounds[..n * n], &other.bounds[..n * n]);
         for i in 0..n {
             for j in (i + 1)..n {
-                if add_raw(self.bounds[i * n + j], other.bounds[j * n + i]) < LE_ZERO
-                    || add_raw(other.bounds[i * n + j], self.bounds[j * n + i]) < LE_ZERO
+                if sum_is_negative(mine[i * n + j], theirs[j * n + i])
+                    || sum_is_negative(theirs[i * n + j], mine[j * n + i])
                 {
                     return false;
                 }
@@ -422,6 +424,30 @@ impl Dbm {
         self.each_piece_of_difference(other, other_constraints, |piece| piece.is_subset_of(within))
     }
 
+    /// Whether `other` may add a convex part to `self`: a necessary condition for `self ∪ other`
+    /// to equal their hull, in O(dim²) and without building the hull. The hull is canonical;
+    /// where `other` is looser than `self` on some `x_i - x_j`, the part of the hull beyond
+    /// `self`'s bound lies outside `self`, so it must lie in `other`. Its bounds follow from one
+    /// new edge `x_j - x_i ≺ ¬c`: the shortest path `k -> j -> i -> l`, or the hull's own bound.
+    pub(crate) fn may_extend_convexly(&self, other: &Dbm) -> bool {
+        let n = self.dim;
+        let Some(index) = (0..n * n).find(|&index| other.bounds[index] > self.bounds[index]) else {
+            return true;
+        };
+        let (i, j) = (index / n, index % n);
+        let hull = |k: usize, l: usize| self.bounds[k * n + l].max(other.bounds[k * n + l]);
+        let negated = negate_raw(self.bounds[index]);
+        (0..n).all(|k| {
+            let to_j = hull(k, j);
+            let to_i = if to_j == INFINITY { INFINITY } else { add_raw(to_j, negated) };
+            (0..n).all(|l| {
+                let theirs = other.bounds[k * n + l];
+                let bound = hull(k, l);
+                theirs >= bound || add_raw(to_i, hull(i, l)).min(bound) <= theirs
+            })
+        })
+    }
+
     /// Appends the pieces of `self \ other` to `out`; `other_constraints` are the minimal
     /// constraints of `other`, computed once by the caller when it subtracts `other` often.
     pub(crate) fn subtract_into(
@@ -431,6 +457,20 @@ impl Dbm {
         out: &mut Vec<Dbm>,
     ) {
         self.each_piece_of_difference(other, other_constraints, |piece| {
+            out.push(piece);
+            true
+        });
+    }
+
+    /// [`Dbm::subtract_into`] for zones known to intersect (the caller has tested it).
+    pub(crate) fn subtract_meeting_into(
+        &self,
+        other: &Dbm,
+        other_constraints: &[Constraint],
+        out: &mut Vec<Dbm>,
+    ) {
+        debug_assert!(self.intersects(other));
+        self.each_piece_of_meeting_difference(other, other_constraints, |piece| {
             out.push(piece);
             true
         });
@@ -450,6 +490,17 @@ impl Dbm {
         if !self.intersects(other) {
             return visit(self.clone());
         }
+        self.each_piece_of_meeting_difference(other, other_constraints, visit)
+    }
+
+    /// [`Dbm::each_piece_of_difference`] for non-empty zones that intersect. Cutting a zone
+    /// that `other` misses would split it for nothing.
+    fn each_piece_of_meeting_difference(
+        &self,
+        other: &Dbm,
+        other_constraints: &[Constraint],
+        mut visit: impl FnMut(Dbm) -> bool,
+    ) -> bool {
         if self.is_subset_of(other) {
             return true;
         }
@@ -542,7 +593,8 @@ impl Dbm {
                 }
             }
         }
-        let mut constraints = Vec::new();
+        // Seldom more than two per clock; growing from empty took several reallocations.
+        let mut constraints = Vec::with_capacity(2 * n);
         let mut push = |i: usize, j: usize| {
             let raw = self.raw_at(i, j);
             if !(i == 0 && raw == LE_ZERO) {
@@ -559,18 +611,21 @@ impl Dbm {
                 push(previous, i);
             }
         }
-        let is_representative = |k: usize| representative[k] == k;
-        for i in (0..n).filter(|&i| is_representative(i)) {
-            for j in (0..n).filter(|&j| is_representative(j)) {
-                let direct = self.raw_at(i, j);
-                if i == j || direct == INFINITY {
+        let bounds = &self.bounds;
+        for i in (0..n).filter(|&i| representative[i] == i) {
+            let row_i = &bounds[i * n..(i + 1) * n];
+            for j in (0..n).filter(|&j| representative[j] == j && j != i) {
+                let direct = row_i[j];
+                if direct == INFINITY {
                     continue;
                 }
                 let redundant = (0..n).any(|k| {
-                    is_representative(k)
+                    let via = row_i[k];
+                    via != INFINITY
                         && k != i
                         && k != j
-                        && add_raw(self.raw_at(i, k), self.raw_at(k, j)) <= direct
+                        && representative[k] == k
+                        && add_raw(via, bounds[k * n + j]) <= direct
                 });
                 if !redundant {
                     push(i, j);

@@ -163,17 +163,22 @@ impl Federation {
     /// `self \ zone`.
     pub fn subtract_dbm(&mut self, zone: &Dbm) {
         assert_eq!(zone.dim(), self.dim, "zones of different dimensions");
+        self.subtract_dbm_with(zone, &OnceCell::new());
+    }
+
+    /// `self \ zone`, with `zone`'s minimal constraints computed into `constraints` if needed.
+    fn subtract_dbm_with(&mut self, zone: &Dbm, constraints: &OnceCell<Vec<Constraint>>) {
         // The DBMs `zone` misses stay as they are, and need no pruning against each other: they
         // were pruned before. Only the pieces of the others are tested.
         let cut: Vec<Dbm> = self.dbms.extract_if(.., |dbm| dbm.intersects(zone)).collect();
         if cut.is_empty() {
             return;
         }
-        let constraints = zone.minimal_constraints();
+        let constraints = constraints.get_or_init(|| zone.minimal_constraints());
         let mut pieces = Vec::new();
         for dbm in cut {
             pieces.clear();
-            dbm.subtract_into(zone, &constraints, &mut pieces);
+            dbm.subtract_meeting_into(zone, constraints, &mut pieces);
             for piece in pieces.drain(..) {
                 add_pruned(&mut self.dbms, piece);
             }
@@ -182,12 +187,17 @@ impl Federation {
 
     /// `self \ other`.
     pub fn subtract(&mut self, other: &Federation) {
-        self.check_same_dim(other);
-        for zone in &other.dbms {
+        self.subtract_prepared(&Subtrahend::new(other));
+    }
+
+    /// `self \ other` for a federation subtracted from several others.
+    pub fn subtract_prepared(&mut self, other: &Subtrahend<'_>) {
+        self.check_same_dim(other.federation);
+        for (zone, constraints) in other.federation.dbms.iter().zip(&other.constraints) {
             if self.dbms.is_empty() {
                 return;
             }
-            self.subtract_dbm(zone);
+            self.subtract_dbm_with(zone, constraints);
         }
     }
 
@@ -280,11 +290,13 @@ impl Federation {
         while i < self.dbms.len() {
             let mut j = i + 1;
             while j < self.dbms.len() {
-                if j == i || !self.dbms[i].touches(&self.dbms[j]) {
+                let (a, b) = (&self.dbms[i], &self.dbms[j]);
+                // Most pairs that touch do not merge, and most of those fail the cheap test.
+                if j == i || !a.touches(b) || !a.may_extend_convexly(b) || !b.may_extend_convexly(a)
+                {
                     j += 1;
                     continue;
                 }
-                let (a, b) = (&self.dbms[i], &self.dbms[j]);
                 let a_constraints = constraints[i].get_or_insert_with(|| a.minimal_constraints());
                 let Some(hull) = convex_union(a, a_constraints, b) else {
                     j += 1;
@@ -364,7 +376,11 @@ impl Federation {
                         continue;
                     }
                     pieces.clear();
-                    a.subtract_into(bad_zone.past(), bad_zone.past_constraints(), &mut pieces);
+                    a.subtract_meeting_into(
+                        bad_zone.past(),
+                        bad_zone.past_constraints(),
+                        &mut pieces,
+                    );
                     for piece in pieces.drain(..) {
                         add_pruned(&mut acc, piece);
                     }
@@ -415,6 +431,21 @@ impl fmt::Debug for Federation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let names: [&str; 0] = [];
         write!(f, "Federation[{}]({})", self.dim, self.display(&names))
+    }
+}
+
+/// A federation to subtract from several others ([`Federation::subtract_prepared`]): each
+/// subtraction splits along the minimal constraints of the DBMs it cuts with, which are computed
+/// once, when first needed.
+pub struct Subtrahend<'a> {
+    federation: &'a Federation,
+    constraints: Vec<OnceCell<Vec<Constraint>>>,
+}
+
+impl<'a> Subtrahend<'a> {
+    /// Prepares `federation` for subtraction.
+    pub fn new(federation: &'a Federation) -> Subtrahend<'a> {
+        Subtrahend { federation, constraints: vec![OnceCell::new(); federation.len()] }
     }
 }
 

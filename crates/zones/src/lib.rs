@@ -77,7 +77,7 @@ mod print;
 
 pub use bound::{Bound, Strictness};
 pub use dbm::{Constraint, Dbm, Relation};
-pub use federation::Federation;
+pub use federation::{Federation, Subtrahend};
 
 #[cfg(test)]
 mod tests {
