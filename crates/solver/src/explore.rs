@@ -252,14 +252,22 @@ impl<'n> Product<'n> {
         if !source.constrain_all(transition.guard.iter().copied()) {
             return Federation::empty(self.dim);
         }
-        let mut result = into.clone();
-        for &clock in &transition.resets {
-            result.constrain(Constraint::upper(clock, Bound::le(0)));
+        // DBM by DBM, pruned once at the end: each step preserves inclusion, so pruning after
+        // every step would only repeat the work.
+        let mut result = Federation::empty(self.dim);
+        for dbm in into.iter() {
+            let mut piece = dbm.clone();
+            let at_reset = |clock: &usize| piece.constrain(Constraint::upper(*clock, Bound::le(0)));
+            if !transition.resets.iter().all(at_reset) {
+                continue;
+            }
+            for &clock in &transition.resets {
+                piece.free(clock);
+            }
+            if piece.intersect(&source) {
+                result.add(piece);
+            }
         }
-        for &clock in &transition.resets {
-            result.free(clock);
-        }
-        result.intersect_dbm(&source);
         result
     }
 

@@ -27,7 +27,7 @@
 use std::collections::{HashMap, VecDeque};
 
 use pursue_tga::Network;
-use pursue_zones::{Bound, Dbm, Federation};
+use pursue_zones::{Bound, Dbm, Federation, Subtrahend};
 
 use crate::budget::{Budget, Progress};
 use crate::counterexample;
@@ -620,13 +620,14 @@ impl Game<'_> {
         // Points already winning stay so: they are in `good`, and out of `bad`. The targets' W
         // only grow, but after a new expansion a move may lead into the other state of its
         // target's discrete state, which need not have decided the same points.
-        bad.subtract(&state.decided);
+        let decided = Subtrahend::new(&state.decided);
+        bad.subtract_prepared(&decided);
         let winning = good.predt_restricted(&bad, zone);
         // So W only grows, `winning` already holds it, and what is new is `winning \ W`, which
         // one subtraction and a merge give for less than a pairwise intersection with `zone \ W`.
         debug_assert!(state.decided.is_subset_of(&winning));
         let mut new_part = winning.clone();
-        new_part.subtract(&state.decided);
+        new_part.subtract_prepared(&decided);
         if new_part.is_empty() {
             return None;
         }
@@ -680,14 +681,15 @@ impl Game<'_> {
         // L only grows, as W does in `evaluate_reachability`: the controller wins only where it
         // was undecided, and what is new is the rest of the undecided part.
         debug_assert!(!controller_wins.intersects(&state.decided));
+        let wins = Subtrahend::new(&controller_wins);
         let mut new_part = state.undecided.clone();
-        new_part.subtract(&controller_wins);
+        new_part.subtract_prepared(&wins);
         if new_part.is_empty() {
             return None;
         }
         new_part.reduce();
         let mut losing = Federation::from(zone.clone());
-        losing.subtract(&controller_wins);
+        losing.subtract_prepared(&wins);
         self.account(federation_bytes(&new_part), 0);
         let rank = self.evaluations;
         self.states[id].layers.push((rank, new_part.clone()));
