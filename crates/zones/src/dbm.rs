@@ -349,12 +349,12 @@ impl Dbm {
     /// 2-cycle test of [`Dbm::intersects`] with every bound made non-strict.
     pub(crate) fn touches(&self, other: &Dbm) -> bool {
         let n = self.dim;
-        let weak = |raw: i32| if raw == INFINITY { raw } else { raw | 1 };
+        // Setting the last bit makes a bound non-strict, and leaves infinity as it is.
+        let (mine, theirs) = (&self.bounds[..n * n], &other.bounds[..n * n]);
         (0..n).all(|i| {
             ((i + 1)..n).all(|j| {
-                add_raw(weak(self.bounds[i * n + j]), weak(other.bounds[j * n + i])) >= LE_ZERO
-                    && add_raw(weak(other.bounds[i * n + j]), weak(self.bounds[j * n + i]))
-                        >= LE_ZERO
+                !sum_is_negative(mine[i * n + j] | 1, theirs[j * n + i] | 1)
+                    && !sum_is_negative(theirs[i * n + j] | 1, mine[j * n + i] | 1)
             })
         })
     }
