@@ -256,6 +256,10 @@ impl<'n> Product<'n> {
         // every step would only repeat the work.
         let mut result = Federation::empty(self.dim);
         for dbm in into.iter() {
+            // Most DBMs of a delay-closed target set hold no point where a reset clock is 0.
+            if transition.resets.iter().any(|&clock| dbm.bound(0, clock) < Bound::LE_ZERO) {
+                continue;
+            }
             let mut piece = dbm.clone();
             let at_reset = |clock: &usize| piece.constrain(Constraint::upper(*clock, Bound::le(0)));
             if !transition.resets.iter().all(at_reset) {

@@ -46,7 +46,11 @@
 //! meets is split along the subtrahend's minimal constraints into disjoint pieces, and only the
 //! pieces are tested for inclusion: the DBMs it misses stay as they are), complement, `up`,
 //! `down`, `free`, `reset`, `constrain`, exact inclusion and equality as sets, and
-//! [`Federation::reduce`], which merges pairs of DBMs whose union is convex.
+//! [`Federation::reduce`], which merges pairs of DBMs whose union is convex. Most pairs that
+//! touch do not merge; `reduce` first tests, for each side, the piece of the hull beyond one
+//! bound of the other side, whose bounds follow from the hull's without building it, and builds
+//! the hull only for the pairs that pass. A [`Subtrahend`] keeps the minimal constraints of a
+//! federation subtracted from several others.
 //!
 //! # The safe timed predecessor
 //!
