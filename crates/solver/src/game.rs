@@ -351,8 +351,7 @@ impl Game<'_> {
             let mut decided = std::mem::replace(&mut old.decided, Federation::empty(1));
             decided.union(&grown.decided);
             decided.reduce();
-            grown.undecided = Federation::from(grown.zone.clone());
-            grown.undecided.subtract(&decided);
+            grown.undecided = Federation::zone_minus(&grown.zone, &Subtrahend::new(&decided));
             grown.decided = decided;
             self.reopened += 1;
         } else {
@@ -402,8 +401,7 @@ impl Game<'_> {
             Kind::Safety if !decided.is_empty() => vec![(0, decided.clone())],
             _ => Vec::new(),
         };
-        let mut undecided = Federation::from(zone.clone());
-        undecided.subtract(&decided);
+        let undecided = Federation::zone_minus(&zone, &Subtrahend::new(&decided));
         Ok(State {
             discrete,
             zone,
@@ -560,11 +558,8 @@ impl Game<'_> {
     fn grow(&mut self, id: StateId, mut decided: Federation, undecided: Option<Federation>) {
         decided.reduce();
         let state = &mut self.states[id];
-        let undecided = undecided.unwrap_or_else(|| {
-            let mut rest = Federation::from(state.zone.clone());
-            rest.subtract(&decided);
-            rest
-        });
+        let undecided = undecided
+            .unwrap_or_else(|| Federation::zone_minus(&state.zone, &Subtrahend::new(&decided)));
         let before = federation_bytes(&state.decided) + federation_bytes(&state.undecided);
         let after = federation_bytes(&decided) + federation_bytes(&undecided);
         state.decided = decided;
@@ -673,8 +668,7 @@ impl Game<'_> {
             // Time can pass forever: waiting wins where it never meets a bad point.
             let mut doomed = bad.clone();
             doomed.down();
-            let mut forever = Federation::from(zone.clone());
-            forever.subtract(&doomed);
+            let forever = Federation::zone_minus(zone, &Subtrahend::new(&doomed));
             controller_wins.union(&forever);
         }
         controller_wins.reduce();
@@ -688,8 +682,7 @@ impl Game<'_> {
             return None;
         }
         new_part.reduce();
-        let mut losing = Federation::from(zone.clone());
-        losing.subtract_prepared(&wins);
+        let losing = Federation::zone_minus(zone, &wins);
         self.account(federation_bytes(&new_part), 0);
         let rank = self.evaluations;
         self.states[id].layers.push((rank, new_part.clone()));

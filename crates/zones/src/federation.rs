@@ -190,6 +190,31 @@ impl Federation {
         self.subtract_prepared(&Subtrahend::new(other));
     }
 
+    /// `zone \ other`. It needs no inclusion tests: the pieces of one DBM are disjoint and lie
+    /// in it, so DBMs that start disjoint (one zone) stay so, and none can include another.
+    pub fn zone_minus(zone: &Dbm, other: &Subtrahend<'_>) -> Federation {
+        let dim = zone.dim();
+        assert_eq!(other.federation.dim, dim, "zones of different dimensions");
+        let mut dbms = if zone.is_empty() { Vec::new() } else { vec![zone.clone()] };
+        let mut pieces = Vec::new();
+        for (cutting, constraints) in other.federation.dbms.iter().zip(&other.constraints) {
+            if dbms.is_empty() {
+                break;
+            }
+            // As in `subtract_dbm_with`: the DBMs `cutting` misses first, then the pieces.
+            let cut: Vec<Dbm> = dbms.extract_if(.., |dbm| dbm.intersects(cutting)).collect();
+            if cut.is_empty() {
+                continue;
+            }
+            let constraints = constraints.get_or_init(|| cutting.minimal_constraints());
+            for dbm in cut {
+                dbm.subtract_meeting_into(cutting, constraints, &mut pieces);
+            }
+            dbms.append(&mut pieces);
+        }
+        Federation { dim, dbms }
+    }
+
     /// `self \ other` for a federation subtracted from several others.
     pub fn subtract_prepared(&mut self, other: &Subtrahend<'_>) {
         self.check_same_dim(other.federation);

@@ -11,7 +11,7 @@ use std::hash::{Hash, Hasher};
 
 use oracle::{Point, RawConstraint, RawFederation, RawZone, sample_points, witness};
 use proptest::prelude::*;
-use pursue_zones::{Bound, Constraint, Dbm, Federation, Relation};
+use pursue_zones::{Bound, Constraint, Dbm, Federation, Relation, Subtrahend};
 
 const SAMPLES: usize = 120;
 
@@ -206,6 +206,21 @@ proptest! {
             for second in reduced.iter().skip(i + 1) {
                 let pair = Federation::from_dbms(a.dim, [first.clone(), second.clone()]);
                 prop_assert!(!Federation::from(first.convex_hull(second)).is_subset_of(&pair));
+            }
+        }
+    }
+
+    #[test]
+    fn zone_minus_is_subtraction_in_disjoint_pieces((a, b, seed) in two_federations()) {
+        let (fa, fb) = (a.to_federation(), b.to_federation());
+        let zone = fa.convex_hull();
+        let difference = Federation::zone_minus(&zone, &Subtrahend::new(&fb));
+        check_against(&difference, a.dim, seed, |p| {
+            zone.contains_scaled(&p.values, p.scale) && !b.contains(&p.values, p.scale)
+        })?;
+        for (i, first) in difference.iter().enumerate() {
+            for second in difference.iter().skip(i + 1) {
+                prop_assert!(!first.intersects(second), "{:?} meets {:?}", first, second);
             }
         }
     }
