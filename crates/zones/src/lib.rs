@@ -50,7 +50,8 @@
 //! touch do not merge; `reduce` first tests, for each side, the piece of the hull beyond one
 //! bound of the other side, whose bounds follow from the hull's without building it, and builds
 //! the hull only for the pairs that pass. A [`Subtrahend`] keeps the minimal constraints of a
-//! federation subtracted from several others.
+//! federation subtracted from several others, and [`Federation::zone_minus`] subtracts one from a
+//! single zone without inclusion tests, since its pieces stay pairwise disjoint.
 //!
 //! # The safe timed predecessor
 //!
