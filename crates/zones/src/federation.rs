@@ -163,11 +163,17 @@ impl Federation {
     /// `self \ zone`.
     pub fn subtract_dbm(&mut self, zone: &Dbm) {
         assert_eq!(zone.dim(), self.dim, "zones of different dimensions");
-        self.subtract_dbm_with(zone, &OnceCell::new());
+        self.subtract_dbm_with(zone, &OnceCell::new(), add_pruned);
     }
 
-    /// `self \ zone`, with `zone`'s minimal constraints computed into `constraints` if needed.
-    fn subtract_dbm_with(&mut self, zone: &Dbm, constraints: &OnceCell<Vec<Constraint>>) {
+    /// `self \ zone`, with `zone`'s minimal constraints computed into `constraints` if needed,
+    /// and each piece added with `add`.
+    fn subtract_dbm_with(
+        &mut self,
+        zone: &Dbm,
+        constraints: &OnceCell<Vec<Constraint>>,
+        add: fn(&mut Vec<Dbm>, Dbm),
+    ) {
         // The DBMs `zone` misses stay as they are, and need no pruning against each other: they
         // were pruned before. Only the pieces of the others are tested.
         let cut: Vec<Dbm> = self.dbms.extract_if(.., |dbm| dbm.intersects(zone)).collect();
@@ -180,7 +186,7 @@ impl Federation {
             pieces.clear();
             dbm.subtract_meeting_into(zone, constraints, &mut pieces);
             for piece in pieces.drain(..) {
-                add_pruned(&mut self.dbms, piece);
+                add(&mut self.dbms, piece);
             }
         }
     }
@@ -190,47 +196,32 @@ impl Federation {
         self.subtract_prepared(&Subtrahend::new(other));
     }
 
+    /// `self \ other` for a federation subtracted from several others.
+    pub fn subtract_prepared(&mut self, other: &Subtrahend<'_>) {
+        self.subtract_each(other, add_pruned);
+    }
+
     /// `zone \ other`. It needs no inclusion tests: the pieces of one DBM are disjoint and lie
     /// in it, so DBMs that start disjoint (one zone) stay so, and none can include another.
     pub fn zone_minus(zone: &Dbm, other: &Subtrahend<'_>) -> Federation {
-        let dim = zone.dim();
-        assert_eq!(other.federation.dim, dim, "zones of different dimensions");
-        let mut dbms = if zone.is_empty() { Vec::new() } else { vec![zone.clone()] };
-        let mut pieces = Vec::new();
-        for (cutting, constraints) in other.federation.dbms.iter().zip(&other.constraints) {
-            if dbms.is_empty() {
-                break;
-            }
-            // As in `subtract_dbm_with`: the DBMs `cutting` misses first, then the pieces.
-            let cut: Vec<Dbm> = dbms.extract_if(.., |dbm| dbm.intersects(cutting)).collect();
-            if cut.is_empty() {
-                continue;
-            }
-            let constraints = constraints.get_or_init(|| cutting.minimal_constraints());
-            for dbm in cut {
-                dbm.subtract_meeting_into(cutting, constraints, &mut pieces);
-            }
-            dbms.append(&mut pieces);
-        }
-        Federation { dim, dbms }
+        let mut difference = Federation::from(zone.clone());
+        difference.subtract_each(other, Vec::push);
+        difference
     }
 
-    /// `self \ other` for a federation subtracted from several others.
-    pub fn subtract_prepared(&mut self, other: &Subtrahend<'_>) {
+    fn subtract_each(&mut self, other: &Subtrahend<'_>, add: fn(&mut Vec<Dbm>, Dbm)) {
         self.check_same_dim(other.federation);
         for (zone, constraints) in other.federation.dbms.iter().zip(&other.constraints) {
             if self.dbms.is_empty() {
                 return;
             }
-            self.subtract_dbm_with(zone, constraints);
+            self.subtract_dbm_with(zone, constraints, add);
         }
     }
 
     /// The complement within the non-negative orthant.
     pub fn complement(&self) -> Federation {
-        let mut complement = Federation::universe(self.dim);
-        complement.subtract(self);
-        complement
+        Federation::zone_minus(&Dbm::universe(self.dim), &Subtrahend::new(self))
     }
 
     /// Whether `self ⊆ other` as sets (exact, even when a DBM is covered only by several).
