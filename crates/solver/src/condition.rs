@@ -8,7 +8,7 @@ use pursue_zones::{Dbm, Federation};
 use crate::SolveError;
 use crate::explore::{DiscreteState, dbm_constraints};
 
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Condition {
     Bool(bool),
     At {

@@ -13,6 +13,7 @@ use crate::explore::{DiscreteState, Move};
 use crate::game::{Game, Kind, StateId};
 use crate::simulate::{Concrete, Overflow, Rational, Semantics, Step, delayed, gcd};
 use crate::strategy::{move_text, state_text};
+use crate::symmetry::Permutation;
 
 /// A finite play that starts in the initial state (every clock 0, time 0) and ends in
 /// [`Counterexample::end`]. Every state on it is losing for the controller: whatever the
@@ -96,7 +97,8 @@ impl Counterexample {
 /// Builds the play from the solved game (see docs/solver.md, "Counterexamples").
 pub(crate) fn extract(game: &Game<'_>, query: &Query, initial: StateId) -> Option<Counterexample> {
     let semantics = Semantics { network: game.product.network, query };
-    let mut player = Player { game, semantics, steps: Vec::new(), time: Rational::ZERO };
+    let frame = game.initial_permutation.clone();
+    let mut player = Player { game, semantics, steps: Vec::new(), time: Rational::ZERO, frame };
     match game.kind {
         Kind::Safety => player.spoil_safety(initial).ok().flatten(),
         Kind::Reachability => player.spoil_reachability(initial).ok().flatten(),
@@ -235,9 +237,20 @@ struct Player<'g, 'n> {
     semantics: Semantics<'g>,
     steps: Vec<PlayStep>,
     time: Rational,
+    /// Maps the play's states to those of the symbolic state it is in, when that is a
+    /// canonical form of them (`symmetry`); the play itself is recorded in its own terms.
+    frame: Option<Permutation>,
 }
 
-impl Player<'_, '_> {
+fn renamed(permutation: &Permutation, state: &Concrete) -> Concrete {
+    Concrete {
+        locations: permutation.locations(&state.locations),
+        values: permutation.values(&state.values),
+        clocks: permutation.clock_values(&state.clocks),
+    }
+}
+
+impl<'g> Player<'g, '_> {
     /// Delays to `delay`, takes the move `index` of `from` and returns the concrete state
     /// reached, or `None` when the move is not enabled there (the play is then abandoned).
     fn take(
@@ -250,17 +263,45 @@ impl Player<'_, '_> {
         let at = delayed(concrete, delay)?;
         let Some(step) = self.step_of(from, index, &at)? else { return Ok(None) };
         self.time = self.time.checked_add(delay)?;
+        let back = self.frame.as_ref().map(Permutation::inverse);
+        let (edges, target) = match &back {
+            Some(back) => {
+                (back.movement(&Move { edges: step.edges }).edges, renamed(back, &step.target))
+            }
+            None => (step.edges, step.target.clone()),
+        };
         self.steps.push(PlayStep {
             time: self.time,
-            edges: step.edges,
+            edges,
             controllable: step.controllable,
             state: DiscreteState {
-                locations: step.target.locations.clone().into(),
-                values: step.target.values.clone().into(),
+                locations: target.locations.into(),
+                values: target.values.into(),
             },
-            clocks: step.target.clocks.clone(),
+            clocks: target.clocks,
         });
-        Ok(Some(step.target))
+        let Some(permutation) = self.permutation(from, index) else { return Ok(Some(step.target)) };
+        self.frame = Some(match &self.frame {
+            Some(frame) => permutation.after(frame),
+            None => permutation.clone(),
+        });
+        Ok(Some(renamed(permutation, &step.target)))
+    }
+
+    /// The permutation of the move `index` of `from` into its target's canonical form.
+    fn permutation(&self, from: StateId, index: usize) -> Option<&'g Permutation> {
+        let game = self.game;
+        let transition = &game.transitions_of(game.states[from].discrete)[index];
+        transition.permutation.map(|p| &game.product.permutation(p).0)
+    }
+
+    /// The initial state in the frame of the initial symbolic state.
+    fn initial(&self) -> Concrete {
+        let initial = self.semantics.initial();
+        match &self.frame {
+            Some(frame) => renamed(frame, &initial),
+            None => initial,
+        }
     }
 
     fn successors(&self, id: StateId) -> &[(usize, StateId)] {
@@ -300,7 +341,7 @@ impl Player<'_, '_> {
     /// part too). Ranks decrease at every step, so the play ends, at an unsafe point.
     fn spoil_safety(&mut self, initial: StateId) -> Result<Option<Counterexample>, Overflow> {
         let mut symbolic = initial;
-        let mut concrete = self.semantics.initial();
+        let mut concrete = self.initial();
         let Some(mut rank) = self.rank(symbolic, &concrete) else { return Ok(None) };
         while self.steps.len() < MAX_STEPS {
             let state = &self.game.states[symbolic];
@@ -399,8 +440,8 @@ impl Player<'_, '_> {
     fn spoil_reachability(&mut self, initial: StateId) -> Result<Option<Counterexample>, Overflow> {
         let distance = self.distances();
         let mut symbolic = initial;
-        let mut concrete = self.semantics.initial();
-        let mut visited = HashMap::from([(initial, None)]);
+        let mut concrete = self.initial();
+        let mut visited = HashMap::from([((initial, self.frame.clone()), None)]);
         while self.steps.len() < MAX_STEPS {
             let state = &self.game.states[symbolic];
             if contains(&state.decided, &concrete.clocks) {
@@ -511,10 +552,12 @@ impl Player<'_, '_> {
                     concrete = reached;
                     symbolic = target;
                     let step = self.steps.len() - 1;
-                    if let Some(&back_to) = visited.get(&symbolic) {
+                    // Back in a symbolic state, in the same frame: in the same discrete state.
+                    let key = (symbolic, self.frame.clone());
+                    if let Some(&back_to) = visited.get(&key) {
                         return Ok(Some(self.finish(PlayEnd::Cycle { back_to })));
                     }
-                    visited.insert(symbolic, Some(step));
+                    visited.insert(key, Some(step));
                 }
             }
         }
@@ -534,13 +577,18 @@ impl Player<'_, '_> {
         Ok(self.semantics.steps(at)?.into_iter().find(|s| &s.edges == edges))
     }
 
+    /// The state the move `index` of `from` leads to from `at`, in the frame of its target.
     fn target_of(
         &self,
         from: StateId,
         index: usize,
         at: &Concrete,
     ) -> Result<Option<Concrete>, Overflow> {
-        Ok(self.step_of(from, index, at)?.map(|s| s.target))
+        let reached = self.step_of(from, index, at)?.map(|s| s.target);
+        Ok(match self.permutation(from, index) {
+            Some(permutation) => reached.map(|state| renamed(permutation, &state)),
+            None => reached,
+        })
     }
 
     fn finish(&mut self, end: PlayEnd) -> Counterexample {

@@ -12,6 +12,7 @@ use pursue_zones::{Bound, Constraint, Dbm, Federation, Strictness};
 
 use crate::SolveError;
 use crate::extrapolation::{ClockBounds, INACTIVE};
+use crate::symmetry::{Permutation, Symmetry};
 
 /// Index into [`Product::discrete_states`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -48,6 +49,9 @@ pub(crate) struct Transition {
     /// Set when an update leaves a variable's range: taking the move is an error of the model
     /// (UPPAAL stops there too), reported only if the move is enabled by the clocks as well.
     pub(crate) error: Option<SolveError>,
+    /// When the move leads to a state that is not canonical: the permutation (an index into
+    /// [`Product::permutation`]) that maps it to `target`, its canonical form.
+    pub(crate) permutation: Option<u32>,
 }
 
 /// The interned discrete part of the product and the zone operations of its moves.
@@ -68,6 +72,10 @@ pub(crate) struct Product<'n> {
     discrete_index: HashMap<DiscreteState, DiscreteId>,
     pub(crate) moves: Vec<Move>,
     move_index: HashMap<Move, MoveId>,
+    pub(crate) symmetry: Symmetry,
+    /// The permutations of the moves into states that are not canonical, each with its inverse.
+    permutations: Vec<(Permutation, Permutation)>,
+    permutation_index: HashMap<Permutation, u32>,
 }
 
 pub(crate) fn dbm_constraint(atom: DbmAtom) -> Result<Constraint, SolveError> {
@@ -98,7 +106,11 @@ pub(crate) fn dbm_constraints(
 }
 
 impl<'n> Product<'n> {
-    pub(crate) fn new(network: &'n Network, bounds: ClockBounds) -> Result<Self, SolveError> {
+    pub(crate) fn new(
+        network: &'n Network,
+        bounds: ClockBounds,
+        symmetry: Symmetry,
+    ) -> Result<Self, SolveError> {
         if let Err(errors) = network.validate() {
             let text: Vec<String> = errors.iter().map(ToString::to_string).collect();
             return Err(SolveError::Invalid(text.join("; ")));
@@ -147,6 +159,9 @@ impl<'n> Product<'n> {
             discrete_index: HashMap::new(),
             moves: Vec::new(),
             move_index: HashMap::new(),
+            symmetry,
+            permutations: Vec::new(),
+            permutation_index: HashMap::new(),
         })
     }
 
@@ -169,12 +184,53 @@ impl<'n> Product<'n> {
         &self.discrete_states[id.0 as usize]
     }
 
-    pub(crate) fn initial(&mut self) -> Result<DiscreteId, SolveError> {
+    /// The initial state's canonical form, and the permutation that maps the initial state to
+    /// it when it is not canonical.
+    pub(crate) fn initial(&mut self) -> (DiscreteId, Option<Permutation>) {
         let state = DiscreteState {
             locations: self.network.initial_locations().into(),
             values: self.network.initial_values().into(),
         };
-        Ok(self.intern(state))
+        match self.symmetry.canonical(&state) {
+            Some((canonical, permutation)) => (self.intern(canonical), Some(permutation)),
+            None => (self.intern(state), None),
+        }
+    }
+
+    /// A permutation of [`Transition::permutation`] and its inverse.
+    pub(crate) fn permutation(&self, index: u32) -> &(Permutation, Permutation) {
+        &self.permutations[index as usize]
+    }
+
+    /// The interned id of the canonical form of `state`, if it was met, and the permutation
+    /// that maps `state` to it when `state` is not canonical.
+    pub(crate) fn canonical_id(
+        &self,
+        state: &DiscreteState,
+    ) -> Option<(DiscreteId, Option<Permutation>)> {
+        match self.symmetry.canonical(state) {
+            Some((canonical, permutation)) => {
+                Some((*self.discrete_index.get(&canonical)?, Some(permutation)))
+            }
+            None => Some((*self.discrete_index.get(state)?, None)),
+        }
+    }
+
+    /// The smallest zone that includes `zone` and is closed under delay and under every
+    /// permutation that leaves `state` as it is (`symmetry`).
+    pub(crate) fn symmetric_closure(&self, state: DiscreteId, mut zone: Dbm) -> Dbm {
+        let swaps = self.symmetry.stabiliser(self.discrete(state));
+        if swaps.is_empty() {
+            return zone;
+        }
+        loop {
+            let hull =
+                swaps.iter().fold(zone.clone(), |hull, swap| hull.convex_hull(&swap.dbm(&zone)));
+            if hull == zone {
+                return zone;
+            }
+            zone = self.close_under_delay(state, hull);
+        }
     }
 
     /// The conjunction of the invariants of the locations of `state`.
@@ -237,6 +293,9 @@ impl<'n> Product<'n> {
         for &clock in &transition.resets {
             next.reset(clock, 0);
         }
+        if let Some(index) = transition.permutation {
+            next = self.permutation(index).0.dbm(&next);
+        }
         Ok(self.close_under_delay(transition.target, next))
     }
 
@@ -255,12 +314,19 @@ impl<'n> Product<'n> {
         // DBM by DBM, pruned once at the end: each step preserves inclusion, so pruning after
         // every step would only repeat the work.
         let mut result = Federation::empty(self.dim);
+        let permutation = transition.permutation.map(|index| self.permutation(index));
+        let in_target =
+            |clock: usize| permutation.map_or(clock, |(forward, _)| forward.clock(clock));
         for dbm in into.iter() {
             // Most DBMs of a delay-closed target set hold no point where a reset clock is 0.
-            if transition.resets.iter().any(|&clock| dbm.bound(0, clock) < Bound::LE_ZERO) {
+            if transition.resets.iter().any(|&c| dbm.bound(0, in_target(c)) < Bound::LE_ZERO) {
                 continue;
             }
-            let mut piece = dbm.clone();
+            // `into` is a set of the canonical target: back into the target the move reaches.
+            let mut piece = match permutation {
+                Some((_, back)) => back.dbm(dbm),
+                None => dbm.clone(),
+            };
             let at_reset = |clock: &usize| piece.constrain(Constraint::upper(*clock, Bound::le(0)));
             if !transition.resets.iter().all(at_reset) {
                 continue;
@@ -401,10 +467,16 @@ impl<'n> Product<'n> {
                 }
             }
         }
-        let target = if error.is_some() {
-            DiscreteId(u32::MAX)
+        let state = DiscreteState { locations, values };
+        let (target, permutation) = if error.is_some() {
+            (DiscreteId(u32::MAX), None)
         } else {
-            self.intern(DiscreteState { locations, values })
+            match self.symmetry.canonical(&state) {
+                Some((canonical, permutation)) => {
+                    (self.intern(canonical), Some(self.intern_permutation(permutation)))
+                }
+                None => (self.intern(state), None),
+            }
         };
         let movement = Move { edges };
         let id = match self.move_index.get(&movement) {
@@ -416,7 +488,17 @@ impl<'n> Product<'n> {
                 id
             }
         };
-        Ok(Transition { id, target, controllable, guard, resets, error })
+        Ok(Transition { id, target, controllable, guard, resets, error, permutation })
+    }
+
+    fn intern_permutation(&mut self, permutation: Permutation) -> u32 {
+        if let Some(&index) = self.permutation_index.get(&permutation) {
+            return index;
+        }
+        let index = self.permutations.len() as u32;
+        self.permutations.push((permutation.clone(), permutation.inverse()));
+        self.permutation_index.insert(permutation, index);
+        index
     }
 }
 

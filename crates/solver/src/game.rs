@@ -34,6 +34,7 @@ use crate::counterexample;
 use crate::explore::{DiscreteId, Product, Transition};
 use crate::extrapolation::ClockBounds;
 use crate::strategy::{self, RawRule};
+use crate::symmetry::{Permutation, Symmetry};
 use crate::{Query, Solution, SolveError, SolveOptions, Statistics, Verdict};
 
 pub(crate) type StateId = usize;
@@ -114,6 +115,8 @@ pub(crate) struct Game<'n> {
     expanding: Option<StateId>,
     /// Expanded states whose zone grew, expanded again.
     reopened: usize,
+    /// Maps the initial state to state 0 when the initial state is not canonical.
+    pub(crate) initial_permutation: Option<Permutation>,
 }
 
 pub(crate) fn solve(
@@ -137,7 +140,13 @@ pub(crate) fn solve(
     if bounds.largest() > Bound::MAX_CONSTANT {
         return Err(SolveError::Unsupported("a clock constant is too large".to_string()));
     }
-    let product = Product::new(network, bounds)?;
+    // A strategy for every winning state would need every permutation of it.
+    let symmetry = if options.without_symmetry || options.full_propagation {
+        Symmetry::none(network)
+    } else {
+        Symmetry::detect(network, query)
+    };
+    let product = Product::new(network, bounds, symmetry)?;
     let kind = if query.goal.is_some() { Kind::Reachability } else { Kind::Safety };
     let mut game = Game {
         kind,
@@ -157,8 +166,10 @@ pub(crate) fn solve(
         time_locks_are_safe: options.time_locks_are_safe,
         expanding: None,
         reopened: 0,
+        initial_permutation: None,
     };
-    let initial_discrete = game.product.initial()?;
+    let (initial_discrete, initial_permutation) = game.product.initial();
+    game.initial_permutation = initial_permutation;
     let dim = game.product.dim;
     let initial_zone = game.product.close_under_delay(initial_discrete, Dbm::zero(dim));
     if initial_zone.is_empty() {
@@ -241,6 +252,7 @@ pub(crate) fn solve(
         enlarged_states: game.enlarged,
         reexpanded_states: game.reopened,
         pruned_states: game.states.iter().filter(|s| s.deferred).count(),
+        interchangeable_processes: game.product.symmetry.interchangeable_processes(),
         elapsed: budget.elapsed(),
         peak_memory_bytes: game.peak_memory_bytes,
     };
@@ -294,6 +306,7 @@ impl Game<'_> {
     /// hull may hold points no play reaches; their successors are explored like any others
     /// (docs/solver.md).
     fn state(&mut self, discrete: DiscreteId, zone: Dbm) -> Result<StateId, SolveError> {
+        let zone = self.product.symmetric_closure(discrete, zone);
         let siblings = self.by_discrete.get(&discrete).map_or(&[][..], Vec::as_slice);
         if let Some(&id) = siblings.iter().find(|&&s| zone.is_subset_of(&self.states[s].zone)) {
             return Ok(id);

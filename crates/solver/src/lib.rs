@@ -21,6 +21,7 @@ mod game;
 pub mod reference;
 pub mod simulate;
 mod strategy;
+mod symmetry;
 
 use std::fmt;
 use std::time::Duration;
@@ -87,6 +88,10 @@ pub struct SolveOptions<'a> {
     /// out; on, the solver reproduces UPPAAL-TIGA's verdicts on the original tool's encodings
     /// (docs/solver.md, docs/verdicts.md).
     pub time_locks_are_safe: bool,
+    /// Explore every permutation of processes that are copies of one another, instead of one
+    /// canonical state per permutation class (docs/solver.md). With [`Self::full_propagation`],
+    /// there is no symmetry reduction either.
+    pub without_symmetry: bool,
 }
 
 /// The answer.
@@ -147,6 +152,8 @@ pub struct Statistics {
     pub reexpanded_states: usize,
     /// States never expanded, since every move into them came from a decided point.
     pub pruned_states: usize,
+    /// Processes that are copies of others, whose permutations the solver explored only once.
+    pub interchangeable_processes: usize,
     pub elapsed: Duration,
     /// The largest estimate of the solver's data, in bytes.
     pub peak_memory_bytes: u64,

@@ -17,7 +17,7 @@
 //! initial state keep their rules (see [`reached_states`]), unless the caller asks for every
 //! state that can be won.
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::{HashMap, HashSet, VecDeque};
 use std::fmt::Write;
 
 use pursue_tga::{Edge, Network, Synchronisation};
@@ -28,6 +28,7 @@ use crate::UnknownReason;
 use crate::budget::Budget;
 use crate::explore::{DiscreteState, Move, MoveId};
 use crate::game::{Game, Kind, StateId};
+use crate::symmetry::Permutation;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StrategyKind {
@@ -248,6 +249,14 @@ pub(crate) fn extract(
             None => rules.push((rule.action, zone)),
         }
     }
+    for rules in merged.iter_mut() {
+        for (_, zone) in rules.iter_mut() {
+            zone.reduce();
+        }
+    }
+    if !game.product.symmetry.is_trivial() {
+        return Ok(Strategy { kind, states: unfold(game, &merged, budget)? });
+    }
     let mut states = Vec::new();
     for (slot, rules) in merged.into_iter().enumerate() {
         if rules.is_empty() {
@@ -256,8 +265,7 @@ pub(crate) fn extract(
         budget.check(game.memory_bytes)?;
         let rules = rules
             .into_iter()
-            .map(|(action, mut zone)| {
-                zone.reduce();
+            .map(|(action, zone)| {
                 let action = match action {
                     RawAction::Wait => Action::Wait,
                     RawAction::Take(id) => Action::Take(game.product.moves[id.0 as usize].clone()),
@@ -268,6 +276,78 @@ pub(crate) fn extract(
         states.push(StrategyState { state: game.product.discrete_states[slot].clone(), rules });
     }
     Ok(Strategy { kind, states })
+}
+
+/// Merged rules in network terms, renamed by `permutation` when there is one.
+fn renamed_rules(
+    game: &Game<'_>,
+    rules: &[(RawAction, Federation)],
+    permutation: Option<&Permutation>,
+) -> Vec<Rule> {
+    let rule = |(action, zone): &(RawAction, Federation)| {
+        let action = match action {
+            RawAction::Wait => Action::Wait,
+            RawAction::Take(id) => {
+                let movement = &game.product.moves[id.0 as usize];
+                Action::Take(permutation.map_or_else(|| movement.clone(), |p| p.movement(movement)))
+            }
+        };
+        let zone = permutation.map_or_else(|| zone.clone(), |p| p.federation(zone));
+        Rule { zone, action }
+    };
+    rules.iter().map(rule).collect()
+}
+
+/// The rules of every state that is not canonical, read off its canonical form's through the
+/// permutation between them: from the initial state, each state a move of the environment or
+/// of the rules leads to gets its canonical form's rules, renamed back (`symmetry`). `merged`
+/// holds the rules of each canonical discrete state.
+fn unfold(
+    game: &Game<'_>,
+    merged: &[Vec<(RawAction, Federation)>],
+    budget: &Budget,
+) -> Result<Vec<StrategyState>, UnknownReason> {
+    let product = &game.product;
+    let initial = DiscreteState {
+        locations: product.network.initial_locations().into(),
+        values: product.network.initial_values().into(),
+    };
+    let mut seen = HashSet::from([initial.clone()]);
+    let mut queue = VecDeque::from([initial]);
+    let mut states = Vec::new();
+    while let Some(state) = queue.pop_front() {
+        if states.len() % 256 == 255 {
+            budget.check(game.memory_bytes)?;
+        }
+        let Some((id, to_canonical)) = product.canonical_id(&state) else { continue };
+        let rules = &merged[id.0 as usize];
+        if rules.is_empty() {
+            continue;
+        }
+        let back = to_canonical.as_ref().map(Permutation::inverse);
+        for transition in game.transitions_of(id) {
+            let taken = rules.iter().any(|(action, _)| *action == RawAction::Take(transition.id));
+            if (transition.controllable && !taken) || transition.error.is_some() {
+                continue;
+            }
+            // The target in the frame of the canonical source, then in the frame of `state`.
+            let target = product.discrete(transition.target);
+            let target = match transition.permutation {
+                Some(index) => product.permutation(index).1.state(target),
+                None => target.clone(),
+            };
+            let target = match &back {
+                Some(back) => back.state(&target),
+                None => target,
+            };
+            if seen.insert(target.clone()) {
+                queue.push_back(target);
+            }
+        }
+        let rules = renamed_rules(game, rules, back.as_ref());
+        states.push(StrategyState { state, rules });
+    }
+    Ok(states)
 }
 
 impl Strategy {

@@ -3,7 +3,7 @@
 use crate::ClockId;
 
 /// The comparison of a clock atom. Guards may use all five; invariants only `<=`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Relation {
     Lt,
     Le,
@@ -35,7 +35,7 @@ impl Relation {
 }
 
 /// `left - right ≺ bound`; a simple constraint `x ≺ c` has `right == ClockId::REFERENCE`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ClockConstraint {
     pub left: ClockId,
     pub right: ClockId,
@@ -96,7 +96,7 @@ impl ClockConstraint {
 
 /// An invariant atom `clock <= bound`: non-strict upper bounds only, as UPPAAL-TIGA rejects
 /// strict invariants.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct UpperBound {
     pub clock: ClockId,
     pub bound: i32,

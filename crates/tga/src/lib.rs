@@ -167,7 +167,7 @@ pub struct Update {
 }
 
 /// A state predicate over locations, integer variables and clocks.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Predicate {
     Bool(bool),
     /// The process of `template` is in `location`.

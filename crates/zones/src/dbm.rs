@@ -406,6 +406,25 @@ impl Dbm {
         Dbm { dim: self.dim, bounds }
     }
 
+    /// The zone with clock `i` renamed `image[i]`: entry `(i, j)` moves to `(image[i], image[j])`.
+    /// A renaming keeps the matrix canonical.
+    ///
+    /// # Panics
+    /// When `image` is not a permutation of `0..dim` that fixes the reference clock 0.
+    pub fn renamed(&self, image: &[usize]) -> Dbm {
+        let n = self.dim;
+        assert!(image.len() == n && image.first() == Some(&0), "a renaming of every clock");
+        let mut bounds = vec![LT_ZERO; n * n].into_boxed_slice();
+        let mut seen = vec![false; n];
+        for (i, &to) in image.iter().enumerate() {
+            assert!(to < n && !std::mem::replace(&mut seen[to], true), "a permutation");
+            for (j, &to_column) in image.iter().enumerate() {
+                bounds[to * n + to_column] = self.bounds[i * n + j];
+            }
+        }
+        Dbm { dim: n, bounds }
+    }
+
     /// `self \ other` as disjoint DBMs, split along the minimal constraints of `other`.
     pub fn subtract(&self, other: &Dbm) -> Vec<Dbm> {
         let mut pieces = Vec::new();

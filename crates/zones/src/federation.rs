@@ -283,6 +283,11 @@ impl Federation {
         self.map_each(|dbm| dbm.extrapolate_max_bounds(max));
     }
 
+    /// Every DBM with its clocks renamed; see [`Dbm::renamed`].
+    pub fn renamed(&self, image: &[usize]) -> Federation {
+        Federation { dim: self.dim, dbms: self.dbms.iter().map(|dbm| dbm.renamed(image)).collect() }
+    }
+
     /// The smallest zone including the whole set.
     pub fn convex_hull(&self) -> Dbm {
         self.dbms.iter().fold(Dbm::empty(self.dim), |hull, dbm| hull.convex_hull(dbm))

@@ -226,6 +226,19 @@ proptest! {
     }
 
     #[test]
+    fn renaming_moves_every_point((raw, seed) in one_federation(), keys in prop::collection::vec(any::<u32>(), 4)) {
+        // The clocks sorted by their key: a permutation of 1..dim.
+        let mut clocks: Vec<usize> = (1..raw.dim).collect();
+        clocks.sort_by_key(|&clock| keys[clock - 1]);
+        let image: Vec<usize> = std::iter::once(0).chain(clocks).collect();
+        let renamed = raw.to_federation().renamed(&image);
+        check_against(&renamed, raw.dim, seed, |p| {
+            let values: Vec<i64> = (1..raw.dim).map(|clock| p.values[image[clock] - 1]).collect();
+            raw.contains(&values, p.scale)
+        })?;
+    }
+
+    #[test]
     fn inclusion_is_exact((a, b, seed) in two_federations()) {
         let (fa, fb) = (a.to_federation(), b.to_federation());
         // Make inclusion likely half of the time: B ∪ (A ∩ B) ⊆ B, and A ∩ B ⊆ A.

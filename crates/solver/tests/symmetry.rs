@@ -1,0 +1,305 @@
+//! Symmetry reduction against the full game and the region solver, on random games of copies of
+//! one random template (each copy with its own clock and variable), another process that reads
+//! the copies' variables, and a query that treats every copy alike.
+
+use proptest::prelude::*;
+use pursue_solver::reference::solve_by_regions;
+use pursue_solver::simulate::{LoadedStrategy, replay, simulate};
+use pursue_solver::{Condition, Query, Solution, SolveOptions, Verdict, solve};
+use pursue_tga::{
+    ClockConstraint, Edge, Expr, Location, LocationId, Network, Relation, Template, TemplateId,
+    UpperBound, VariableId,
+};
+
+/// A deterministic generator, so that a failing seed is a complete description of its game.
+struct Dice(u64);
+
+impl Dice {
+    fn roll(&mut self, sides: u64) -> u64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 33) % sides.max(1)
+    }
+
+    fn coin(&mut self) -> bool {
+        self.roll(2) == 0
+    }
+}
+
+const RELATIONS: [Relation; 5] =
+    [Relation::Lt, Relation::Le, Relation::Eq, Relation::Ge, Relation::Gt];
+
+/// One edge of the copied template, in terms of "its own clock" and "its own variable".
+struct EdgeShape {
+    source: u32,
+    target: u32,
+    controllable: bool,
+    guard: Vec<(Relation, i32)>,
+    reset: bool,
+    /// `own == value` as the integer guard.
+    when_own: Option<i32>,
+    /// `own := value`.
+    assign_own: Option<i32>,
+    /// `shared := value`, the same for every copy.
+    assign_shared: Option<i32>,
+    /// `Some(true)`: sends on the channel; `Some(false)`: receives.
+    broadcast: Option<bool>,
+}
+
+fn random_symmetric_game(seed: u64) -> (Network, Query) {
+    let mut dice = Dice(seed);
+    let mut network = Network::new();
+    let copies = 2 + dice.roll(2) as usize;
+    let channel = dice.coin().then(|| network.add_channel("c"));
+    let shared = dice.coin().then(|| network.add_variable("s", 0..=1, 0));
+    let locations = 2 + dice.roll(2) as u32;
+    let invariants: Vec<Option<i32>> =
+        (0..locations).map(|_| (dice.roll(3) == 0).then(|| 1 + dice.roll(2) as i32)).collect();
+    let edges: Vec<EdgeShape> = (0..1 + dice.roll(4))
+        .map(|_| {
+            let broadcast = match channel {
+                Some(_) if dice.roll(3) == 0 => Some(dice.coin()),
+                _ => None,
+            };
+            let receives = broadcast == Some(false);
+            EdgeShape {
+                source: dice.roll(u64::from(locations)) as u32,
+                target: dice.roll(u64::from(locations)) as u32,
+                controllable: dice.coin(),
+                guard: if receives {
+                    Vec::new()
+                } else {
+                    (0..dice.roll(3))
+                        .map(|_| (RELATIONS[dice.roll(5) as usize], dice.roll(3) as i32))
+                        .collect()
+                },
+                reset: dice.roll(3) == 0,
+                when_own: (dice.roll(4) == 0).then(|| dice.roll(2) as i32),
+                assign_own: (dice.roll(4) == 0).then(|| dice.roll(2) as i32),
+                // A receiver writing a variable others write would depend on the receivers' order.
+                assign_shared: (!receives && shared.is_some() && dice.roll(4) == 0)
+                    .then(|| dice.roll(2) as i32),
+                broadcast,
+            }
+        })
+        .collect();
+    let mut owned: Vec<VariableId> = Vec::new();
+    for copy in 0..copies {
+        let clock = network.add_clock(format!("x{copy}"));
+        let own = network.add_variable(format!("v{copy}"), 0..=1, 0);
+        owned.push(own);
+        let mut template = Template::new(format!("P{copy}"));
+        for (l, invariant) in invariants.iter().enumerate() {
+            let mut location = Location::new(format!("l{l}"));
+            if let Some(bound) = invariant {
+                location = location.with_invariant(UpperBound::new(clock, *bound));
+            }
+            template.add_location(location);
+        }
+        for shape in &edges {
+            let mut edge =
+                Edge::new(LocationId(shape.source), LocationId(shape.target), shape.controllable);
+            for &(relation, bound) in &shape.guard {
+                edge = edge.when_clock(ClockConstraint::simple(clock, relation, bound));
+            }
+            if shape.reset {
+                edge = edge.reset(clock);
+            }
+            if let Some(value) = shape.when_own {
+                edge = edge.when(Expr::var_eq(own, value));
+            }
+            if let Some(value) = shape.assign_own {
+                edge = edge.assign(own, Expr::int(value));
+            }
+            if let (Some(value), Some(shared)) = (shape.assign_shared, shared) {
+                edge = edge.assign(shared, Expr::int(value));
+            }
+            match (shape.broadcast, channel) {
+                (Some(true), Some(c)) => edge = edge.send(c),
+                (Some(false), Some(c)) => edge = edge.receive(c),
+                _ => {}
+            }
+            template.add_edge(edge);
+        }
+        network.add_template(template);
+    }
+    // The other process moves when some copy's variable (or every copy's) is set.
+    let z = network.add_clock("z");
+    let mut other = Template::new("Q");
+    other.add_location(Location::new("m0"));
+    other.add_location(Location::new("m1"));
+    let some = Expr::or_any(owned.iter().map(|&v| Expr::var_eq(v, 1)));
+    let every = Expr::and_all(owned.iter().map(|&v| Expr::var_eq(v, 1)));
+    let condition = if dice.coin() { some } else { every };
+    let mut edge = Edge::new(LocationId(0), LocationId(1), dice.coin()).when(condition);
+    if dice.coin() {
+        edge = edge.when_clock(ClockConstraint::simple(z, Relation::Ge, dice.roll(3) as i32));
+    }
+    other.add_edge(edge);
+    network.add_template(other);
+    let other = TemplateId(copies as u32);
+
+    let at_copies = |location: u32| -> Vec<Condition> {
+        let at = |copy: usize| Condition::At {
+            template: TemplateId(copy as u32),
+            location: LocationId(location),
+        };
+        (0..copies).map(at).collect()
+    };
+    let target = dice.roll(u64::from(locations)) as u32;
+    let goal = match dice.roll(3) {
+        0 => Condition::Or(at_copies(target)),
+        1 => Condition::And(at_copies(target)),
+        _ => Condition::At { template: other, location: LocationId(1) },
+    };
+    let avoid = dice.roll(u64::from(locations)) as u32;
+    let avoid_all = Condition::And(at_copies(avoid));
+    let avoid_any = Condition::Or(at_copies(avoid));
+    let query = if dice.coin() {
+        let safe = match dice.roll(3) {
+            0 => Condition::Bool(true),
+            1 => Condition::negation(avoid_all),
+            _ => Condition::negation(avoid_any),
+        };
+        Query { safe, goal: Some(goal) }
+    } else {
+        let safe = if dice.coin() { avoid_all } else { avoid_any };
+        Query { safe: Condition::negation(safe), goal: None }
+    };
+    (network, query)
+}
+
+/// What one seed showed.
+struct Compared {
+    verdict: Verdict,
+    reduced_states: usize,
+    full_states: usize,
+}
+
+/// Solves the game of `seed` by regions, by zones with and without symmetry reduction; all
+/// must agree, the reduced run's counterexample must replay and its strategy never lose. `None`
+/// when the region solver gives up.
+fn compare(seed: u64) -> Result<Option<Compared>, String> {
+    let (network, query) = random_symmetric_game(seed);
+    let describe = || {
+        format!("seed {seed}\n{}\n{}", pursue_tga::dump::dump(&network), query.to_uppaal(&network))
+    };
+    let Ok(expected) = solve_by_regions(&network, &query, 200_000) else { return Ok(None) };
+    let solved = |without_symmetry| {
+        solve(&network, &query, SolveOptions { without_symmetry, ..SolveOptions::default() })
+            .map_err(|e| format!("{e}\n{}", describe()))
+    };
+    let reduced: Solution = solved(false)?;
+    let full = solved(true)?;
+    if (reduced.verdict, full.verdict) != (expected, expected) {
+        return Err(format!(
+            "regions {expected}, reduced {}, full {}\n{}",
+            reduced.verdict,
+            full.verdict,
+            describe()
+        ));
+    }
+    let copies = network.templates.len() - 1;
+    if reduced.statistics.interchangeable_processes != copies {
+        return Err(format!(
+            "{} interchangeable processes, not {copies}\n{}",
+            reduced.statistics.interchangeable_processes,
+            describe()
+        ));
+    }
+    if let Some(play) = &reduced.counterexample {
+        replay(&network, &query, play).map_err(|e| format!("{e}\n{play:?}\n{}", describe()))?;
+    } else if expected == Verdict::Unfeasible {
+        return Err(format!("no counterexample\n{}", describe()));
+    }
+    if let Some(strategy) = &reduced.strategy {
+        let loaded = LoadedStrategy::from_json(&network, &strategy.to_json(&network))?;
+        let report = simulate(&network, &query, &loaded, 40, 60, seed | 1);
+        if let Some(loss) = report.losses.first() {
+            return Err(format!(
+                "the strategy lost: {loss}\n{}\n{}",
+                strategy.to_text(&network),
+                describe()
+            ));
+        }
+    }
+    Ok(Some(Compared {
+        verdict: expected,
+        reduced_states: reduced.statistics.explored_states,
+        full_states: full.statistics.explored_states,
+    }))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn symmetric_games_agree_with_and_without_reduction(seed in any::<u64>()) {
+        if let Err(failure) = compare(seed) {
+            prop_assert!(false, "{}", failure);
+        }
+    }
+}
+
+/// The same on fixed seeds, counting what was compared, so that a generator that stopped
+/// producing games, or a reduction that stopped reducing, would be noticed.
+#[test]
+fn most_symmetric_games_are_compared_and_reduced() {
+    let mut compared = [0_usize; 2];
+    let mut reduced = 0;
+    for seed in 0..300_u64 {
+        let Some(outcome) =
+            compare(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15)).unwrap_or_else(|e| panic!("{e}"))
+        else {
+            continue;
+        };
+        compared[usize::from(outcome.verdict == Verdict::Feasible)] += 1;
+        reduced += usize::from(outcome.reduced_states < outcome.full_states);
+    }
+    eprintln!("compared [lost, won]: {compared:?}; fewer states with the reduction: {reduced}");
+    assert!(compared.iter().all(|&n| n >= 40), "{compared:?}");
+    assert!(reduced >= 40, "{reduced}");
+}
+
+/// Two copies walk `l0 -> l1 -> l2`. The environment moves each out of `l0` at some time in
+/// `[1, 2]`, resetting its clock; the controller moves it on once that clock reaches 1; the goal
+/// is both at `l2`. The canonical state `(l1, l1)` is reached only from `(l0, l1)`, so the copy
+/// that arrived last is always copy 0, whose clock is then the smaller. A play where copy 0
+/// arrives first meets the mirror image, with the same canonical form. The state's zone is
+/// closed under the swap of the two copies, so that the strategy has rules there too.
+#[test]
+fn a_tie_reached_in_either_order_has_rules_for_both() {
+    let mut network = Network::new();
+    for copy in 0..2 {
+        let clock = network.add_clock(format!("x{copy}"));
+        let mut template = Template::new(format!("P{copy}"));
+        template.add_location(Location::new("l0").with_invariant(UpperBound::new(clock, 2)));
+        template.add_location(Location::new("l1"));
+        template.add_location(Location::new("l2"));
+        let ready = ClockConstraint::simple(clock, Relation::Ge, 1);
+        template.add_edge(
+            Edge::new(LocationId(0), LocationId(1), false).when_clock(ready).reset(clock),
+        );
+        template.add_edge(Edge::new(LocationId(1), LocationId(2), true).when_clock(ready));
+        network.add_template(template);
+    }
+    let at_end = |copy: u32| Condition::At { template: TemplateId(copy), location: LocationId(2) };
+    let query = Query {
+        safe: Condition::Bool(true),
+        goal: Some(Condition::And(vec![at_end(0), at_end(1)])),
+    };
+    let solution = solve(&network, &query, SolveOptions::default()).expect("a valid game");
+    assert_eq!(
+        (solution.verdict, solution.statistics.interchangeable_processes),
+        (Verdict::Feasible, 2)
+    );
+    let strategy = solution.strategy.expect("a strategy");
+    let loaded = LoadedStrategy::from_json(&network, &strategy.to_json(&network)).expect("loads");
+    let report = simulate(&network, &query, &loaded, 200, 20, 7);
+    assert!(
+        report.losses.is_empty(),
+        "{:?}\n{}",
+        report.losses.first(),
+        strategy.to_text(&network)
+    );
+    assert_eq!(report.won, 200);
+}
