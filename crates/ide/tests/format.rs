@@ -108,6 +108,7 @@ const EXAMPLES: &[&str] = &[
     "drug-delivery.pml",
     "ecobot.pml",
     "patrol.pml",
+    "security-team.pml",
     "work-cell.pml",
 ];
 

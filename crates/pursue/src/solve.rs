@@ -167,6 +167,7 @@ fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json:
             "query": query,
             "elapsed_ms": statistics.elapsed.as_millis() as u64,
             "explored_states": statistics.explored_states,
+            "interchangeable_processes": statistics.interchangeable_processes,
             "peak_memory_bytes": statistics.peak_memory_bytes,
             "strategy": size.map(|(states, rules)| serde_json::json!({"states": states, "rules": rules})),
             "reason": reason,
@@ -200,6 +201,12 @@ fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json:
             statistics.elapsed.as_millis(),
             statistics.peak_memory_bytes / 1024
         );
+        if statistics.interchangeable_processes > 0 {
+            println!(
+                "symmetry: {} processes are copies of one another; one state per permutation",
+                statistics.interchangeable_processes
+            );
+        }
         if let Some((states, rules)) = size {
             println!("strategy: {states} states, {rules} rules");
         }

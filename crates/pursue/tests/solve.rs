@@ -125,6 +125,7 @@ fn a_lost_model_exits_one_in_json() {
               "elapsed_ms": "<masked>",
               "explored_states": 2,
               "first_decisions": [],
+              "interchangeable_processes": 0,
               "peak_memory_bytes": "<masked>",
               "query": "control: A<> reachObj.win",
               "reason": null,
@@ -222,6 +223,7 @@ fn a_timeout_exits_three() {
               "elapsed_ms": "<masked>",
               "explored_states": "<masked>",
               "first_decisions": [],
+              "interchangeable_processes": 0,
               "peak_memory_bytes": "<masked>",
               "query": "control: A[ !reachObj.late && !obj.lose && !(SvaultOpen == 1 && (SalarmArmed == 1 || SlightsOn == 0)) && !(patrolBot.lobby && cleaner.lobby || patrolBot.gallery && (cleaner.gallery || cleaner.doing_mop_in_gallery) || patrolBot.hall && (cleaner.hall || cleaner.doing_mop_in_hall) || (patrolBot.vault || patrolBot.doing_checkVault_in_vault) && (cleaner.vault || cleaner.doing_mop_in_vault) || patrolBot.going_lobby_to_gallery && cleaner.going_gallery_to_lobby || patrolBot.going_gallery_to_lobby && cleaner.going_lobby_to_gallery || patrolBot.going_lobby_to_hall && cleaner.going_hall_to_lobby || patrolBot.going_hall_to_lobby && cleaner.going_lobby_to_hall) U reachObj.win ]",
               "reason": "timeout",
@@ -277,6 +279,7 @@ fn the_original_profile_is_selectable() {
                   "when": "t > 0"
                 }
               ],
+              "interchangeable_processes": 0,
               "peak_memory_bytes": "<masked>",
               "query": "control: A<> reachObj.win",
               "reason": null,

@@ -116,6 +116,7 @@ fn examples_check_as_expected() {
         drug-delivery.pml: error unknown-name 78:18 unknown event or state `bumpInto`; did you mean `bumpIntc`?
         ecobot.pml: ok
         patrol.pml: ok
+        security-team.pml: ok
         work-cell.pml: ok
     "#]].assert_eq(&summary(&files));
 }

@@ -8,7 +8,8 @@
 //! clocks and variables together, must then map the whole network and the query onto
 //! themselves, up to the order of the operands of `&&` and `||`, and no broadcast may depend on
 //! the order of its receivers. The swaps of the group's first member with each other one
-//! generate every permutation of the group.
+//! generate every permutation of the group. The copies may start in different locations, with
+//! different values: the initial state is a state like any other, taken to its canonical form.
 //!
 //! A discrete state is canonical when the members of each group are sorted by their local state
 //! (location, then own variables); ties keep process order. A move into a state that is not
@@ -350,9 +351,7 @@ impl Renaming {
             channels: vec![None; channels],
             channels_back: vec![None; channels],
         };
-        let same_shape = a.initial == b.initial
-            && a.locations.len() == b.locations.len()
-            && a.edges.len() == b.edges.len();
+        let same_shape = a.locations.len() == b.locations.len() && a.edges.len() == b.edges.len();
         if !same_shape {
             return None;
         }
@@ -453,13 +452,12 @@ fn pair(forward: &mut [Option<usize>], back: &mut [Option<usize>], x: usize, y: 
 fn is_automorphism(network: &Network, query: &Query, permutation: &Permutation) -> bool {
     let variables_match = network.variables.iter().enumerate().all(|(index, variable)| {
         let image = &network.variables[permutation.variables[index]];
-        (variable.min, variable.max, variable.initial) == (image.min, image.max, image.initial)
+        (variable.min, variable.max) == (image.min, image.max)
     });
     let identity = Permutation::identity(network);
     let templates_match = network.templates.iter().enumerate().all(|(process, template)| {
         let image = &network.templates[permutation.processes[process]];
-        template.initial == image.initial
-            && template.locations.len() == image.locations.len()
+        template.locations.len() == image.locations.len()
             && template.edges.len() == image.edges.len()
             && template.locations.iter().zip(&image.locations).all(|(mine, theirs)| {
                 let mut renamed: Vec<_> = mine

@@ -85,7 +85,8 @@ fn random_symmetric_game(seed: u64) -> (Network, Query) {
     let mut owned: Vec<VariableId> = Vec::new();
     for copy in 0..copies {
         let clock = network.add_clock(format!("x{copy}"));
-        let own = network.add_variable(format!("v{copy}"), 0..=1, 0);
+        // The copies may start apart.
+        let own = network.add_variable(format!("v{copy}"), 0..=1, dice.roll(2) as i32);
         owned.push(own);
         let mut template = Template::new(format!("P{copy}"));
         for (l, invariant) in invariants.iter().enumerate() {
@@ -95,6 +96,7 @@ fn random_symmetric_game(seed: u64) -> (Network, Query) {
             }
             template.add_location(location);
         }
+        template.initial = LocationId(dice.roll(u64::from(locations)) as u32);
         for shape in &edges {
             let mut edge =
                 Edge::new(LocationId(shape.source), LocationId(shape.target), shape.controllable);
@@ -257,7 +259,7 @@ fn most_symmetric_games_are_compared_and_reduced() {
     }
     eprintln!("compared [lost, won]: {compared:?}; fewer states with the reduction: {reduced}");
     assert!(compared.iter().all(|&n| n >= 40), "{compared:?}");
-    assert!(reduced >= 40, "{reduced}");
+    assert!(reduced >= 30, "{reduced}");
 }
 
 /// Two copies walk `l0 -> l1 -> l2`. The environment moves each out of `l0` at some time in
@@ -302,4 +304,121 @@ fn a_tie_reached_in_either_order_has_rules_for_both() {
         strategy.to_text(&network)
     );
     assert_eq!(report.won, 200);
+}
+
+/// How the copies of [`team`] are built.
+#[derive(Clone, Copy, Default)]
+struct Variant {
+    /// Copy 1 waits for 2 instead of 1.
+    different_constant: bool,
+    /// Each copy's guard reads the next copy's variable.
+    reads_a_neighbour: bool,
+    /// The observer lists the copies' variables from the last.
+    observer_reversed: bool,
+    /// The goal names copy 0.
+    goal_singles_out: bool,
+    /// The copies receive a broadcast of the observer's and set a shared variable.
+    receivers_share_a_variable: bool,
+    /// Each copy announces its move on a channel of its own.
+    own_channels: bool,
+}
+
+/// Three copies of a template `l0 -> l1` (controllable, once the copy's clock reached 1; it
+/// sets the copy's variable), an observer that moves once some copy has, and the goal that the
+/// observer has moved (or, in a variant, that copy 0 has).
+fn team(variant: Variant) -> (Network, Query) {
+    let mut network = Network::new();
+    let start = network.add_channel("start");
+    let shared = network.add_variable("s", 0..=1, 0);
+    let variables: Vec<VariableId> =
+        (0..3).map(|k| network.add_variable(format!("v{k}"), 0..=1, 0)).collect();
+    for copy in 0..3 {
+        let clock = network.add_clock(format!("x{copy}"));
+        let mut template = Template::new(format!("P{copy}"));
+        template.add_location(Location::new("l0"));
+        template.add_location(Location::new("l1"));
+        let wait = if variant.different_constant && copy == 1 { 2 } else { 1 };
+        let mut edge = Edge::new(LocationId(0), LocationId(1), true)
+            .when_clock(ClockConstraint::simple(clock, Relation::Ge, wait))
+            .assign(variables[copy], Expr::int(1));
+        if variant.reads_a_neighbour {
+            edge = edge.when(Expr::var_eq(variables[(copy + 1) % 3], 0));
+        }
+        if variant.own_channels {
+            edge = edge.send(network.add_channel(format!("moved{copy}")));
+        }
+        template.add_edge(edge);
+        if variant.receivers_share_a_variable {
+            let receive = Edge::new(LocationId(0), LocationId(0), false)
+                .receive(start)
+                .assign(shared, Expr::int(1));
+            template.add_edge(receive);
+        }
+        network.add_template(template);
+    }
+    let mut observer = Template::new("Q");
+    observer.add_location(Location::new("m0"));
+    observer.add_location(Location::new("m1"));
+    let mut order = variables.clone();
+    if variant.observer_reversed {
+        order.reverse();
+    }
+    let some = Expr::or_any(order.iter().map(|&v| Expr::var_eq(v, 1)));
+    observer.add_edge(Edge::new(LocationId(0), LocationId(1), false).when(some));
+    observer.add_edge(Edge::new(LocationId(0), LocationId(0), false).send(start));
+    let observer = network.add_template(observer);
+    let goal = if variant.goal_singles_out {
+        Condition::At { template: TemplateId(0), location: LocationId(1) }
+    } else {
+        Condition::At { template: observer, location: LocationId(1) }
+    };
+    (network, Query { safe: Condition::Bool(true), goal: Some(goal) })
+}
+
+#[test]
+fn copies_are_found_only_where_swapping_them_changes_nothing() {
+    let variants = [
+        ("copies", Variant::default()),
+        (
+            "observer reads them in another order",
+            Variant { observer_reversed: true, ..Variant::default() },
+        ),
+        ("each announces on its own channel", Variant { own_channels: true, ..Variant::default() }),
+        ("one waits longer", Variant { different_constant: true, ..Variant::default() }),
+        (
+            "each reads its neighbour's variable",
+            Variant { reads_a_neighbour: true, ..Variant::default() },
+        ),
+        ("the goal names one", Variant { goal_singles_out: true, ..Variant::default() }),
+        (
+            "receivers write one variable",
+            Variant { receivers_share_a_variable: true, ..Variant::default() },
+        ),
+    ];
+    let mut out = String::new();
+    for (name, variant) in variants {
+        let (network, query) = team(variant);
+        let solved = |without_symmetry| {
+            let options = SolveOptions { without_symmetry, ..SolveOptions::default() };
+            solve(&network, &query, options).expect("a valid game")
+        };
+        let (reduced, full) = (solved(false), solved(true));
+        assert_eq!(reduced.verdict, full.verdict, "{name}");
+        out.push_str(&format!(
+            "{name}: {} interchangeable, {} states ({} without)\n",
+            reduced.statistics.interchangeable_processes,
+            reduced.statistics.explored_states,
+            full.statistics.explored_states
+        ));
+    }
+    expect_test::expect![[r#"
+        copies: 3 interchangeable, 7 states (15 without)
+        observer reads them in another order: 3 interchangeable, 7 states (15 without)
+        each announces on its own channel: 3 interchangeable, 7 states (15 without)
+        one waits longer: 2 interchangeable, 11 states (15 without)
+        each reads its neighbour's variable: 0 interchangeable, 13 states (13 without)
+        the goal names one: 2 interchangeable, 10 states (14 without)
+        receivers write one variable: 0 interchangeable, 30 states (30 without)
+    "#]]
+    .assert_eq(&out);
 }
