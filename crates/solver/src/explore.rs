@@ -106,15 +106,12 @@ pub(crate) fn dbm_constraints(
 }
 
 impl<'n> Product<'n> {
+    /// The product of a valid network ([`Network::validate`]).
     pub(crate) fn new(
         network: &'n Network,
         bounds: ClockBounds,
         symmetry: Symmetry,
     ) -> Result<Self, SolveError> {
-        if let Err(errors) = network.validate() {
-            let text: Vec<String> = errors.iter().map(ToString::to_string).collect();
-            return Err(SolveError::Invalid(text.join("; ")));
-        }
         let clock_count = network.clock_count();
         let mut invariants = Vec::new();
         let mut guards = Vec::new();

@@ -126,6 +126,10 @@ pub(crate) fn solve(
 ) -> Result<Solution, SolveError> {
     let budget =
         Budget::new(options.time_limit, options.memory_limit_bytes, options.cancellation.clone());
+    if let Err(errors) = network.validate() {
+        let text: Vec<String> = errors.iter().map(ToString::to_string).collect();
+        return Err(SolveError::Invalid(text.join("; ")));
+    }
     let mut query_constraints = Vec::new();
     query.safe.clock_constraints(&mut query_constraints);
     if let Some(goal) = &query.goal {

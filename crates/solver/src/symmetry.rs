@@ -80,16 +80,19 @@ impl Permutation {
         self.clocks[clock]
     }
 
+    // The renamings of ids in the network and the query; an id the query names but the network
+    // does not declare (the solver reports it later) stays as it is.
+
     fn process(&self, process: TemplateId) -> TemplateId {
-        TemplateId(self.processes[process.index()] as u32)
+        TemplateId(image(&self.processes, process.index()) as u32)
     }
 
     fn variable(&self, variable: VariableId) -> VariableId {
-        VariableId(self.variables[variable.index()] as u32)
+        VariableId(image(&self.variables, variable.index()) as u32)
     }
 
     fn clock_id(&self, clock: ClockId) -> ClockId {
-        ClockId(self.clocks[clock.index()] as u32)
+        ClockId(image(&self.clocks, clock.index()) as u32)
     }
 
     /// Per-process items moved with their processes: `out[π(p)] = items[p]`.
@@ -134,7 +137,7 @@ impl Permutation {
     }
 
     fn sync(&self, sync: Synchronisation) -> Synchronisation {
-        let channel = |c: ChannelId| ChannelId(self.channels[c.index()] as u32);
+        let channel = |c: ChannelId| ChannelId(image(&self.channels, c.index()) as u32);
         match sync {
             Synchronisation::None => Synchronisation::None,
             Synchronisation::Send(c) => Synchronisation::Send(channel(c)),
@@ -149,6 +152,10 @@ impl Permutation {
             ..*constraint
         }
     }
+}
+
+fn image(map: &[usize], index: usize) -> usize {
+    map.get(index).copied().unwrap_or(index)
 }
 
 fn moved<T: Copy>(image: &[usize], items: &[T]) -> Vec<T> {
@@ -463,10 +470,10 @@ fn is_automorphism(network: &Network, query: &Query, permutation: &Permutation) 
                 let mut renamed: Vec<_> = mine
                     .invariant
                     .iter()
-                    .map(|b| (permutation.clocks[b.clock.index()], b.bound))
+                    .map(|b| (permutation.clock_id(b.clock), b.bound))
                     .collect();
                 let mut expected: Vec<_> =
-                    theirs.invariant.iter().map(|b| (b.clock.index(), b.bound)).collect();
+                    theirs.invariant.iter().map(|b| (b.clock, b.bound)).collect();
                 renamed.sort_unstable();
                 expected.sort_unstable();
                 renamed == expected

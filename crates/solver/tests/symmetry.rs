@@ -422,3 +422,20 @@ fn copies_are_found_only_where_swapping_them_changes_nothing() {
     "#]]
     .assert_eq(&out);
 }
+
+/// A query may name what the network does not declare; detection must not trip over it, and
+/// the solver answers as it does without the reduction.
+#[test]
+fn a_query_naming_undeclared_ids_is_answered_as_without_the_reduction() {
+    let (network, _) = team(Variant::default());
+    let nowhere = Condition::At { template: TemplateId(9), location: LocationId(0) };
+    let late = Condition::Clock(ClockConstraint::simple(pursue_tga::ClockId(99), Relation::Ge, 1));
+    for goal in [nowhere, late] {
+        let query = Query { safe: Condition::Bool(true), goal: Some(goal) };
+        let solved = |without_symmetry| {
+            let options = SolveOptions { without_symmetry, ..SolveOptions::default() };
+            solve(&network, &query, options).map(|solution| solution.verdict)
+        };
+        assert_eq!(solved(false), solved(true));
+    }
+}
