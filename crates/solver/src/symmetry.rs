@@ -18,6 +18,8 @@
 //! solver computes there is symmetric too, and it does not matter which of two equal members a
 //! permutation maps where (docs/solver.md).
 
+use std::cmp::Ordering;
+
 use pursue_tga::{
     BinaryOp, ChannelId, ClockConstraint, ClockId, Edge, Expr, Network, Synchronisation, Template,
     TemplateId, VariableId,
@@ -262,17 +264,23 @@ impl Symmetry {
     /// The canonical form of `state` and the permutation that maps `state` to it; `None` when
     /// `state` is canonical.
     pub(crate) fn canonical(&self, state: &DiscreteState) -> Option<(DiscreteState, Permutation)> {
-        if self.groups.is_empty() {
+        let orders: Vec<Vec<usize>> = self
+            .groups
+            .iter()
+            .map(|group| {
+                let mut order: Vec<usize> = (0..group.members.len()).collect();
+                order.sort_by(|&a, &b| group.compare(state, a, b));
+                order
+            })
+            .collect();
+        let sorted = |order: &Vec<usize>| order.iter().enumerate().all(|(i, &m)| i == m);
+        if orders.iter().all(sorted) {
             return None;
         }
         let mut permutation = self.identity.clone();
-        let mut moved = false;
-        for group in &self.groups {
-            let mut order: Vec<usize> = (0..group.members.len()).collect();
-            order.sort_by_cached_key(|&member| group.local_state(state, member));
+        for (group, order) in self.groups.iter().zip(&orders) {
             // The member at sorted position `position` moves to the process there.
             for (position, &member) in order.iter().enumerate() {
-                moved |= position != member;
                 permutation.processes[group.members[member]] = group.members[position];
                 for (slot, &clock) in group.clocks[member].iter().enumerate() {
                     permutation.clocks[clock] = group.clocks[position][slot];
@@ -282,7 +290,7 @@ impl Symmetry {
                 }
             }
         }
-        moved.then(|| (permutation.state(state), permutation))
+        Some((permutation.state(state), permutation))
     }
 
     /// The swaps of two adjacent members with the same local state: they generate every
@@ -291,7 +299,7 @@ impl Symmetry {
         let mut swaps = Vec::new();
         for group in &self.groups {
             for member in 1..group.members.len() {
-                if group.local_state(state, member - 1) == group.local_state(state, member) {
+                if group.compare(state, member - 1, member).is_eq() {
                     swaps.push(self.swap(group, member - 1, member));
                 }
             }
@@ -316,10 +324,11 @@ impl Symmetry {
 }
 
 impl Group {
-    fn local_state(&self, state: &DiscreteState, member: usize) -> Vec<i64> {
-        let location = i64::from(state.locations[self.members[member]].0);
-        let values = self.variables[member].iter().map(|&v| i64::from(state.values[v]));
-        std::iter::once(location).chain(values).collect()
+    /// Orders two members by their local state: location, then own variables.
+    fn compare(&self, state: &DiscreteState, a: usize, b: usize) -> Ordering {
+        let location = |m: usize| state.locations[self.members[m]];
+        let values = |m: usize| self.variables[m].iter().map(|&v| state.values[v]);
+        location(a).cmp(&location(b)).then_with(|| values(a).cmp(values(b)))
     }
 
     /// No clock, variable or channel is owned by two members.

@@ -1,31 +1,16 @@
 //! The zone solver against the exact region solver (no shared code) on random tiny games of
 //! both kinds.
 
+mod random;
+
 use proptest::prelude::*;
 use pursue_solver::reference::solve_by_regions;
 use pursue_solver::simulate::replay;
 use pursue_solver::{Condition, Query, SolveOptions, solve};
 use pursue_tga::{
-    ClockConstraint, ClockId, Edge, Location, LocationId, Network, Relation, Template, TemplateId,
-    UpperBound,
+    ClockConstraint, ClockId, Edge, Location, LocationId, Network, Template, TemplateId, UpperBound,
 };
-
-/// A deterministic generator, so that a failing seed is a complete description of its game.
-struct Dice(u64);
-
-impl Dice {
-    fn roll(&mut self, sides: u64) -> u64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 33) % sides.max(1)
-    }
-
-    fn coin(&mut self) -> bool {
-        self.roll(2) == 0
-    }
-}
-
-const RELATIONS: [Relation; 5] =
-    [Relation::Lt, Relation::Le, Relation::Eq, Relation::Ge, Relation::Gt];
+use random::{Dice, RELATIONS};
 
 fn random_game(seed: u64) -> (Network, Query) {
     let mut dice = Dice(seed);

@@ -2,6 +2,8 @@
 //! one random template (each copy with its own clock and variable), another process that reads
 //! the copies' variables, and a query that treats every copy alike.
 
+mod random;
+
 use proptest::prelude::*;
 use pursue_solver::reference::solve_by_regions;
 use pursue_solver::simulate::{LoadedStrategy, replay, simulate};
@@ -10,23 +12,7 @@ use pursue_tga::{
     ClockConstraint, Edge, Expr, Location, LocationId, Network, Relation, Template, TemplateId,
     UpperBound, VariableId,
 };
-
-/// A deterministic generator, so that a failing seed is a complete description of its game.
-struct Dice(u64);
-
-impl Dice {
-    fn roll(&mut self, sides: u64) -> u64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 33) % sides.max(1)
-    }
-
-    fn coin(&mut self) -> bool {
-        self.roll(2) == 0
-    }
-}
-
-const RELATIONS: [Relation; 5] =
-    [Relation::Lt, Relation::Le, Relation::Eq, Relation::Ge, Relation::Gt];
+use random::{Dice, RELATIONS};
 
 /// One edge of the copied template, in terms of "its own clock" and "its own variable".
 struct EdgeShape {
