@@ -133,7 +133,7 @@ pub(crate) fn run_one(arguments: &BenchOneArgs) -> u8 {
     };
     match serde_json::to_string(&report) {
         Ok(line) => {
-            println!("{line}");
+            outln!("{line}");
             exit::OK
         }
         Err(error) => {
@@ -395,15 +395,15 @@ pub(crate) fn run(arguments: &BenchArgs) -> u8 {
     let model_width = names.iter().map(|name| name.chars().count()).max().unwrap_or(0).max(5);
     if !json {
         let headers: Vec<String> = COLUMNS.iter().map(|(name, _)| name.to_string()).collect();
-        println!("{}", table_line("model", model_width, &headers));
+        outln!("{}", table_line("model", model_width, &headers));
     }
     let mut status = exit::OK;
     for (file, name) in files.iter().zip(&names) {
         if let Some(reason) = skip_reason(file) {
             if json {
-                println!("{}", serde_json::json!({"model": name, "skipped": reason}));
+                outln!("{}", serde_json::json!({"model": name, "skipped": reason}));
             } else {
-                println!("{name:<model_width$}  skipped: {reason}");
+                outln!("{name:<model_width$}  skipped: {reason}");
             }
             continue;
         }
@@ -427,18 +427,18 @@ pub(crate) fn run(arguments: &BenchArgs) -> u8 {
                 }
             }
             match (failure, Row::new(&runs)) {
-                (None, Some(row)) if json => println!("{}", json_row(name, &profile, &row)),
-                (None, Some(row)) => println!("{}", table_row(name, model_width, &profile, &row)),
+                (None, Some(row)) if json => outln!("{}", json_row(name, &profile, &row)),
+                (None, Some(row)) => outln!("{}", table_row(name, model_width, &profile, &row)),
                 (failure, _) => {
                     let message = failure.unwrap_or_else(|| "no run".to_string());
                     status = exit::FAILED;
                     if json {
-                        println!(
+                        outln!(
                             "{}",
                             serde_json::json!({"model": name, "profile": profile, "error": message})
                         );
                     } else {
-                        println!("{name:<model_width$}  {profile:<8}  error: {message}");
+                        outln!("{name:<model_width$}  {profile:<8}  error: {message}");
                     }
                 }
             }

@@ -28,7 +28,7 @@ pub(crate) fn run(files: &[std::path::PathBuf], json: bool) -> u8 {
         }
         if json {
             let report = json_report(path, &text, &analysis.diagnostics);
-            println!("{}", serde_json::to_string(&report).expect("diagnostics serialise"));
+            outln!("{}", serde_json::to_string(&report).expect("diagnostics serialise"));
         } else {
             let mut out = Vec::new();
             render_human(path, &text, &analysis.diagnostics, colour, &mut out);

@@ -27,7 +27,7 @@ pub(crate) fn run(files: &[PathBuf], check: bool) -> u8 {
             continue;
         }
         if check {
-            println!("would reformat {}", path.display());
+            outln!("would reformat {}", path.display());
             status = exit::FAILED;
         } else if let Err(error) = std::fs::write(path, formatted) {
             eprintln!("error: cannot write {}: {error}", path.display());

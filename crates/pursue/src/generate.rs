@@ -40,7 +40,7 @@ pub(crate) fn run(family: &Family) -> u8 {
     let text = catch_the_thief(arguments.thieves, arguments.fast);
     match &arguments.output {
         None => {
-            print!("{text}");
+            out!("{text}");
             exit::OK
         }
         Some(path) => match std::fs::write(path, text) {

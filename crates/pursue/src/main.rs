@@ -1,6 +1,18 @@
 //! `pursue`: the command line of the PuRSUE-ML toolchain. One binary, many modes; each mode
 //! lives in its own module and only calls the library crates.
 
+/// `print!` to standard output, except that a reader that went away (`pursue strategy m.pml |
+/// head`) is no error: the command still runs to its end and exits with its own status. Other
+/// write errors are reported once, on standard error.
+macro_rules! out {
+    ($($arg:tt)*) => { $crate::write_output(format_args!($($arg)*)) };
+}
+
+/// `println!` through [`out!`].
+macro_rules! outln {
+    ($($arg:tt)*) => { $crate::write_output(format_args!("{}\n", format_args!($($arg)*))) };
+}
+
 mod bench;
 mod check;
 mod fmt;
@@ -183,6 +195,16 @@ pub(crate) mod exit {
     pub const OK: u8 = 0;
     pub const FAILED: u8 = 1;
     pub const USAGE: u8 = 2;
+}
+
+fn write_output(arguments: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    static REPORTED: AtomicBool = AtomicBool::new(false);
+    let Err(error) = std::io::stdout().lock().write_fmt(arguments) else { return };
+    if error.kind() != std::io::ErrorKind::BrokenPipe && !REPORTED.swap(true, Ordering::Relaxed) {
+        eprintln!("error: cannot write the output: {error}");
+    }
 }
 
 fn main() -> ExitCode {

@@ -144,7 +144,7 @@ pub(crate) fn solve(input: &Input<'_>, limits: &Limits, json: bool) -> u8 {
                 let status = report(&query, &solution, None, json);
                 // Without a model the play can only be told in the network's terms.
                 if let Some(play) = solution.counterexample.as_ref().filter(|_| !json) {
-                    print!("{}", play.to_text(&network));
+                    out!("{}", play.to_text(&network));
                 }
                 status
             }
@@ -185,16 +185,16 @@ fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json:
                 e.explanation.first_decisions_json(&e.text)
             }),
         });
-        println!("{value}");
+        outln!("{value}");
     } else {
-        println!("{query}");
+        outln!("{query}");
         let meaning = match solution.verdict {
             Verdict::Feasible => "feasible: the controller has a winning strategy".to_string(),
             Verdict::Unfeasible => "unfeasible: the environment can always win".to_string(),
             Verdict::Unknown(reason) => format!("unknown: stopped by {}", reason.as_str()),
         };
-        println!(" -- {meaning}");
-        println!(
+        outln!(" -- {meaning}");
+        outln!(
             "explored states: {}, discrete states: {}, elapsed: {} ms, peak memory: {} KiB",
             statistics.explored_states,
             statistics.discrete_states,
@@ -202,16 +202,16 @@ fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json:
             statistics.peak_memory_bytes / 1024
         );
         if statistics.interchangeable_processes > 0 {
-            println!(
+            outln!(
                 "symmetry: {} processes are copies of one another; one state per permutation",
                 statistics.interchangeable_processes
             );
         }
         if let Some((states, rules)) = size {
-            println!("strategy: {states} states, {rules} rules");
+            outln!("strategy: {states} states, {rules} rules");
         }
         if let Some(e) = explained {
-            print!("{}", e.explanation.render_human(&e.model, &e.text));
+            out!("{}", e.explanation.render_human(&e.model, &e.text));
         }
     }
     status(solution.verdict)
@@ -228,11 +228,11 @@ pub(crate) fn strategy(input: &Input<'_>, limits: &Limits, json: bool) -> u8 {
             if let Some(object) = value.as_object_mut() {
                 object.insert("query".to_string(), serde_json::Value::String(query));
             }
-            println!("{value}");
+            outln!("{value}");
         }
         Some(strategy) => {
-            println!("{query}");
-            print!("{}", strategy.to_text(&network));
+            outln!("{query}");
+            out!("{}", strategy.to_text(&network));
         }
         None => {
             eprintln!("{query}");

@@ -64,9 +64,9 @@ pub(crate) fn stats(file: &Path, profile: Profile, json: bool) -> u8 {
     let network = pursue_translation::translate(&model, profile);
     let stats = pursue_translation::stats(&model, &network);
     if json {
-        println!("{}", stats.render_json());
+        outln!("{}", stats.render_json());
     } else {
-        print!("{}", stats.render_table());
+        out!("{}", stats.render_table());
     }
     exit::OK
 }

@@ -602,3 +602,24 @@ fn time_locks_can_be_read_as_uppaal_tiga_does() {
     assert_eq!(verdict(&["--time-locks", "forbidden"]), (Some(1), "unfeasible".to_owned()));
     assert_eq!(verdict(&["--time-locks", "tiga"]), (Some(0), "feasible".to_owned()));
 }
+
+/// `pursue strategy m.pml | head -1`: the reader goes away before the strategy is written. The
+/// command still ends with its verdict's status, and says nothing on standard error.
+#[test]
+fn a_reader_that_goes_away_is_no_error() {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_pursue"))
+        .args(["strategy", &repository_file("examples/security-team.pml")])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("pursue runs");
+    drop(child.stdout.take());
+    let output = child.wait_with_output().expect("pursue ends");
+    let transcript = common::transcript(&output, "");
+    expect![[r#"
+        status: Some(0)
+        stdout:
+        stderr:
+    "#]]
+    .assert_eq(&transcript);
+}

@@ -15,7 +15,8 @@
 //!
 //! Either way, only the symbolic states that a play following the strategy can reach from the
 //! initial state keep their rules (see [`reached_states`]), unless the caller asks for every
-//! state that can be won.
+//! state that can be won. When the game was played on canonical states (`symmetry`), their
+//! rules are unfolded into the states of the network (see [`unfold`]).
 
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::fmt::Write;
@@ -298,10 +299,10 @@ fn renamed_rules(
     rules.iter().map(rule).collect()
 }
 
-/// The rules of every state that is not canonical, read off its canonical form's through the
-/// permutation between them: from the initial state, each state a move of the environment or
-/// of the rules leads to gets its canonical form's rules, renamed back (`symmetry`). `merged`
-/// holds the rules of each canonical discrete state.
+/// The strategy in the network's own states when the game was played on canonical ones
+/// (`symmetry`): from the initial state, each discrete state that a move of the environment or
+/// of the rules leads to gets the rules of its canonical form, renamed back. `merged` holds the
+/// rules of each canonical discrete state.
 fn unfold(
     game: &Game<'_>,
     merged: &[Vec<(RawAction, Federation)>],

@@ -4,8 +4,8 @@
 //!
 //! Detection reads the network and the query, whatever produced them. Two templates are copies
 //! when one becomes the other, location by location and edge by edge, under a renaming of
-//! clocks and variables in which each copy owns its own. The swap of two copies, processes,
-//! clocks and variables together, must then map the whole network and the query onto
+//! clocks, variables and channels in which each copy owns its own. The swap of two copies, with
+//! all they own, must then map the whole network and the query onto
 //! themselves, up to the order of the operands of `&&` and `||`, and no broadcast may depend on
 //! the order of its receivers. The swaps of the group's first member with each other one
 //! generate every permutation of the group. The copies may start in different locations, with
