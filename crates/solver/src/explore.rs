@@ -199,20 +199,6 @@ impl<'n> Product<'n> {
         &self.permutations[index as usize]
     }
 
-    /// The interned id of the canonical form of `state`, if it was met, and the permutation
-    /// that maps `state` to it when `state` is not canonical.
-    pub(crate) fn canonical_id(
-        &self,
-        state: &DiscreteState,
-    ) -> Option<(DiscreteId, Option<Permutation>)> {
-        match self.symmetry.canonical(state) {
-            Some((canonical, permutation)) => {
-                Some((*self.discrete_index.get(&canonical)?, Some(permutation)))
-            }
-            None => Some((*self.discrete_index.get(state)?, None)),
-        }
-    }
-
     /// The smallest zone that includes `zone` and is closed under delay and under every
     /// permutation that leaves `state` as it is (`symmetry`).
     pub(crate) fn symmetric_closure(&self, state: DiscreteId, mut zone: Dbm) -> Dbm {

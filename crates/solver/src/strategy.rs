@@ -300,53 +300,64 @@ fn renamed_rules(
 }
 
 /// The strategy in the network's own states when the game was played on canonical ones
-/// (`symmetry`): from the initial state, each discrete state that a move of the environment or
-/// of the rules leads to gets the rules of its canonical form, renamed back. `merged` holds the
-/// rules of each canonical discrete state.
+/// (`symmetry`). As [`reached_states`] does, it follows the environment's moves and those the
+/// rules take, from symbolic state to symbolic state, here with the permutation that maps the
+/// play's discrete state to the symbolic state's; each discrete state met gets the rules of its
+/// canonical form, renamed back by that permutation. `merged` holds the rules of each canonical
+/// discrete state.
 fn unfold(
     game: &Game<'_>,
     merged: &[Vec<(RawAction, Federation)>],
     budget: &Budget,
 ) -> Result<Vec<StrategyState>, UnknownReason> {
     let product = &game.product;
-    let initial = DiscreteState {
-        locations: product.network.initial_locations().into(),
-        values: product.network.initial_values().into(),
-    };
-    let mut seen = HashSet::from([initial.clone()]);
-    let mut queue = VecDeque::from([initial]);
+    let start = (0, game.initial_permutation.clone());
+    let mut seen = HashSet::from([start.clone()]);
+    let mut queue = VecDeque::from([start]);
+    let mut met = HashSet::new();
     let mut states = Vec::new();
-    while let Some(state) = queue.pop_front() {
-        if states.len() % 256 == 255 {
+    while let Some((id, frame)) = queue.pop_front() {
+        if seen.len() % 256 == 255 {
             budget.check(game.memory_bytes)?;
         }
-        let Some((id, to_canonical)) = product.canonical_id(&state) else { continue };
-        let rules = &merged[id.0 as usize];
+        let discrete = game.states[id].discrete;
+        let rules = &merged[discrete.0 as usize];
         if rules.is_empty() {
             continue;
         }
-        let back = to_canonical.as_ref().map(Permutation::inverse);
-        for transition in game.transitions_of(id) {
+        let back = frame.as_ref().map(Permutation::inverse);
+        let state = match &back {
+            Some(back) => back.state(product.discrete(discrete)),
+            None => product.discrete(discrete).clone(),
+        };
+        if met.insert(state.clone()) {
+            let rules = renamed_rules(game, rules, back.as_ref());
+            states.push(StrategyState { state, rules });
+        }
+        let transitions = game.transitions_of(discrete);
+        for &(index, target) in game.states[id].successors.iter().flatten() {
+            let transition = &transitions[index];
             let taken = rules.iter().any(|(action, _)| *action == RawAction::Take(transition.id));
-            if (transition.controllable && !taken) || transition.error.is_some() {
+            if transition.controllable && !taken {
                 continue;
             }
-            // The target in the frame of the canonical source, then in the frame of `state`.
-            let target = product.discrete(transition.target);
-            let target = match transition.permutation {
-                Some(index) => product.permutation(index).1.state(target),
-                None => target.clone(),
+            // The play's state after the move, and the permutation to its canonical form: where
+            // copies are equal, it may differ from the one the move carries, but the canonical
+            // state's sets are symmetric there, so either maps the play onto them.
+            let reached = product.discrete(transition.target);
+            let reached = match transition.permutation {
+                Some(p) => product.permutation(p).1.state(reached),
+                None => reached.clone(),
             };
-            let target = match &back {
-                Some(back) => back.state(&target),
-                None => target,
+            let reached = match &back {
+                Some(back) => back.state(&reached),
+                None => reached,
             };
-            if seen.insert(target.clone()) {
-                queue.push_back(target);
+            let next = product.symmetry.canonical(&reached).map(|(_, permutation)| permutation);
+            if seen.insert((target, next.clone())) {
+                queue.push_back((target, next));
             }
         }
-        let rules = renamed_rules(game, rules, back.as_ref());
-        states.push(StrategyState { state, rules });
     }
     Ok(states)
 }
