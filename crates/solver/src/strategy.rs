@@ -150,12 +150,14 @@ fn safety_rules(game: &Game<'_>, id: StateId, rules: &mut Vec<RawRule>) {
 /// its own state's decided set (reachability; the undecided one in safety), from which the
 /// environment's moves and the rule's own move lead into their targets' sets, and so to the
 /// targets' rules: the rules of these states are a strategy on their own. `taken(state)` gives
-/// the moves a state's rules take.
+/// the moves a state's rules take, or `None` when it has no rule: such a state is met only where
+/// the play has already won (the goal, which needs no rule), or never (it is lost entirely), so
+/// its moves are not followed.
 fn reached_states(
     game: &Game<'_>,
     initial: StateId,
     budget: &Budget,
-    mut taken: impl FnMut(StateId) -> Vec<MoveId>,
+    mut taken: impl FnMut(StateId) -> Option<Vec<MoveId>>,
 ) -> Result<Vec<bool>, UnknownReason> {
     let mut reached = vec![false; game.states.len()];
     reached[initial] = true;
@@ -166,7 +168,8 @@ fn reached_states(
         if visited.is_multiple_of(256) {
             budget.check(game.memory_bytes)?;
         }
-        let moves = taken(id);
+        // Without rules, a play that follows the strategy is never in the state, or has won.
+        let Some(moves) = taken(id) else { continue };
         let state = &game.states[id];
         let transitions = game.transitions_of(state.discrete);
         for &(index, target) in state.successors.iter().flatten() {
@@ -204,7 +207,7 @@ pub(crate) fn extract(
                         RawAction::Take(movement) => Some(movement),
                         RawAction::Wait => None,
                     });
-                    taken.collect()
+                    (rules.len() > first).then(|| taken.collect())
                 })?;
                 rules.sort_by_key(|rule| rule.state);
             }
@@ -217,12 +220,12 @@ pub(crate) fn extract(
         Kind::Reachability => {
             let mut moves: HashMap<StateId, Vec<MoveId>> = HashMap::new();
             for rule in &game.rules {
+                let taken = moves.entry(rule.state).or_default();
                 if let RawAction::Take(movement) = rule.action {
-                    moves.entry(rule.state).or_default().push(movement);
+                    taken.push(movement);
                 }
             }
-            let reached =
-                reached_states(game, initial, budget, |id| moves.remove(&id).unwrap_or_default())?;
+            let reached = reached_states(game, initial, budget, |id| moves.remove(&id))?;
             game.rules.iter().filter(|rule| reached[rule.state]).collect()
         }
     };
