@@ -188,8 +188,14 @@ impl<'n> Product<'n> {
             locations: self.network.initial_locations().into(),
             values: self.network.initial_values().into(),
         };
-        match self.symmetry.canonical(&state) {
-            Some((canonical, permutation)) => (self.intern(canonical), Some(permutation)),
+        self.intern_canonical(state)
+    }
+
+    /// Interns the canonical form of `state`; the permutation that maps `state` to it when
+    /// `state` is not canonical.
+    fn intern_canonical(&mut self, state: DiscreteState) -> (DiscreteId, Option<Permutation>) {
+        match self.symmetry.to_canonical(&state) {
+            Some(permutation) => (self.intern(permutation.state(&state)), Some(permutation)),
             None => (self.intern(state), None),
         }
     }
@@ -454,12 +460,8 @@ impl<'n> Product<'n> {
         let (target, permutation) = if error.is_some() {
             (DiscreteId(u32::MAX), None)
         } else {
-            match self.symmetry.canonical(&state) {
-                Some((canonical, permutation)) => {
-                    (self.intern(canonical), Some(self.intern_permutation(permutation)))
-                }
-                None => (self.intern(state), None),
-            }
+            let (target, permutation) = self.intern_canonical(state);
+            (target, permutation.map(|p| self.intern_permutation(p)))
         };
         let movement = Move { edges };
         let id = match self.move_index.get(&movement) {

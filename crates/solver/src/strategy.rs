@@ -269,13 +269,7 @@ pub(crate) fn extract(
         budget.check(game.memory_bytes)?;
         let rules = rules
             .into_iter()
-            .map(|(action, zone)| {
-                let action = match action {
-                    RawAction::Wait => Action::Wait,
-                    RawAction::Take(id) => Action::Take(game.product.moves[id.0 as usize].clone()),
-                };
-                Rule { zone, action }
-            })
+            .map(|(action, zone)| Rule { zone, action: network_action(game, action, None) })
             .collect();
         states.push(StrategyState { state: game.product.discrete_states[slot].clone(), rules });
     }
@@ -288,18 +282,22 @@ fn renamed_rules(
     rules: &[(RawAction, Federation)],
     permutation: Option<&Permutation>,
 ) -> Vec<Rule> {
-    let rule = |(action, zone): &(RawAction, Federation)| {
-        let action = match action {
-            RawAction::Wait => Action::Wait,
-            RawAction::Take(id) => {
-                let movement = &game.product.moves[id.0 as usize];
-                Action::Take(permutation.map_or_else(|| movement.clone(), |p| p.movement(movement)))
-            }
-        };
-        let zone = permutation.map_or_else(|| zone.clone(), |p| p.federation(zone));
-        Rule { zone, action }
+    let rule = |(action, zone): &(RawAction, Federation)| Rule {
+        zone: permutation.map_or_else(|| zone.clone(), |p| p.federation(zone)),
+        action: network_action(game, *action, permutation),
     };
     rules.iter().map(rule).collect()
+}
+
+/// An action in network terms, renamed by `permutation` when there is one.
+fn network_action(game: &Game<'_>, action: RawAction, permutation: Option<&Permutation>) -> Action {
+    match action {
+        RawAction::Wait => Action::Wait,
+        RawAction::Take(id) => {
+            let movement = &game.product.moves[id.0 as usize];
+            Action::Take(permutation.map_or_else(|| movement.clone(), |p| p.movement(movement)))
+        }
+    }
 }
 
 /// The strategy in the network's own states when the game was played on canonical ones
@@ -356,7 +354,7 @@ fn unfold(
                 Some(back) => back.state(&reached),
                 None => reached,
             };
-            let next = product.symmetry.canonical(&reached).map(|(_, permutation)| permutation);
+            let next = product.symmetry.to_canonical(&reached);
             if seen.insert((target, next.clone())) {
                 queue.push_back((target, next));
             }

@@ -261,9 +261,9 @@ impl Symmetry {
         self.groups.iter().map(|group| group.members.len()).sum()
     }
 
-    /// The canonical form of `state` and the permutation that maps `state` to it; `None` when
-    /// `state` is canonical.
-    pub(crate) fn canonical(&self, state: &DiscreteState) -> Option<(DiscreteState, Permutation)> {
+    /// The permutation that maps `state` to its canonical form; `None` when `state` is
+    /// canonical.
+    pub(crate) fn to_canonical(&self, state: &DiscreteState) -> Option<Permutation> {
         let orders: Vec<Vec<usize>> = self
             .groups
             .iter()
@@ -290,7 +290,7 @@ impl Symmetry {
                 }
             }
         }
-        Some((permutation.state(state), permutation))
+        Some(permutation)
     }
 
     /// The swaps of two adjacent members with the same local state: they generate every
