@@ -324,13 +324,20 @@ impl Dbm {
         }
     }
 
-    /// Whether the two zones share a valuation, without computing the intersection.
+    /// Whether the two zones share a valuation.
     pub fn intersects(&self, other: &Dbm) -> bool {
+        self.may_intersect(other) && self.clone().intersect(other)
+    }
+
+    /// False when the two zones share no valuation; true when they may. A negative 2-cycle
+    /// through both canonical matrices proves them disjoint, but a negative cycle through both
+    /// can be longer: `x1 >= 6 && x2 <= x3` and `x3 <= 3 && x1 <= x2` are disjoint with no
+    /// negative 2-cycle. So this is a filter, for callers whose result stays exact either way.
+    pub(crate) fn may_intersect(&self, other: &Dbm) -> bool {
         self.check_same_dim(other);
         if self.is_empty() || other.is_empty() {
             return false;
         }
-        // For canonical DBMs a negative cycle through both exists iff one of length 2 does.
         let n = self.dim;
         let (mine, theirs) = (&self.bounds[..n * n], &other.bounds[..n * n]);
         for i in 0..n {
@@ -346,7 +353,7 @@ impl Dbm {
     }
 
     /// Whether the closures of the two zones meet (they intersect or are adjacent): the
-    /// 2-cycle test of [`Dbm::intersects`] with every bound made non-strict.
+    /// 2-cycle test of [`Dbm::may_intersect`] with every bound made non-strict.
     pub(crate) fn touches(&self, other: &Dbm) -> bool {
         let n = self.dim;
         // Setting the last bit makes a bound non-strict, and leaves infinity as it is.
@@ -488,7 +495,7 @@ impl Dbm {
         other_constraints: &[Constraint],
         out: &mut Vec<Dbm>,
     ) {
-        debug_assert!(self.intersects(other));
+        debug_assert!(self.may_intersect(other));
         self.each_piece_of_meeting_difference(other, other_constraints, |piece| {
             out.push(piece);
             true
@@ -506,7 +513,7 @@ impl Dbm {
         if self.is_empty() {
             return true;
         }
-        if !self.intersects(other) {
+        if !self.may_intersect(other) {
             return visit(self.clone());
         }
         self.each_piece_of_meeting_difference(other, other_constraints, visit)

@@ -135,7 +135,7 @@ impl Federation {
             .collect();
         for (dbm, _) in old.iter().zip(&mine_inside).filter(|(_, inside)| !**inside) {
             for &theirs in &other_rest {
-                if dbm.intersects(theirs) {
+                if dbm.may_intersect(theirs) {
                     let mut piece = dbm.clone();
                     if piece.intersect(theirs) {
                         add_pruned(&mut self.dbms, piece);
@@ -176,7 +176,7 @@ impl Federation {
     ) {
         // The DBMs `zone` misses stay as they are, and need no pruning against each other: they
         // were pruned before. Only the pieces of the others are tested.
-        let cut: Vec<Dbm> = self.dbms.extract_if(.., |dbm| dbm.intersects(zone)).collect();
+        let cut: Vec<Dbm> = self.dbms.extract_if(.., |dbm| dbm.may_intersect(zone)).collect();
         if cut.is_empty() {
             return;
         }
@@ -384,7 +384,7 @@ impl Federation {
             let mut acc = vec![good_past.clone()];
             for bad_zone in &bad_zones {
                 // A run from G↓ to G stays in G↓, so a B_j that misses G↓ changes nothing.
-                if !good_past.intersects(bad_zone.zone) {
+                if !good_past.may_intersect(bad_zone.zone) {
                     continue;
                 }
                 // Pred_t(G, B) = (G↓ \ B↓) ∪ ((G ∩ B↓) \ B)↓, and acc ⊆ G↓, so
@@ -392,7 +392,7 @@ impl Federation {
                 let late_escapes = late_escapes(good, bad_zone, &mut pieces);
                 let old = std::mem::take(&mut acc);
                 for a in old {
-                    if !a.intersects(bad_zone.past()) {
+                    if !a.may_intersect(bad_zone.past()) {
                         add_pruned(&mut acc, a);
                         continue;
                     }
@@ -406,7 +406,7 @@ impl Federation {
                         add_pruned(&mut acc, piece);
                     }
                     for escape in &late_escapes {
-                        if a.intersects(escape) {
+                        if a.may_intersect(escape) {
                             let mut piece = a.clone();
                             if piece.intersect(escape) {
                                 add_pruned(&mut acc, piece);
@@ -546,7 +546,7 @@ fn is_covered(zone: &Dbm, cover: &[Dbm]) -> bool {
     let mut rest = vec![zone.clone()];
     let mut pieces = Vec::new();
     for dbm in cover {
-        if !rest.iter().any(|piece| piece.intersects(dbm)) {
+        if !rest.iter().any(|piece| piece.may_intersect(dbm)) {
             continue;
         }
         let constraints = dbm.minimal_constraints();

@@ -375,3 +375,19 @@ impl RawZone {
             .collect()
     }
 }
+
+/// Found by `dbm_relation_and_intersection_agree`: disjoint, though no negative 2-cycle runs
+/// through the two matrices (the cycle `0 -> 1 -> 2 -> 3 -> 0` alternates between them).
+#[test]
+fn zones_disjoint_through_a_longer_cycle_do_not_intersect() {
+    let a = Dbm::from_constraints(
+        4,
+        [Constraint::new(0, 1, Bound::le(-6)), Constraint::new(2, 3, Bound::le(0))],
+    );
+    let b = Dbm::from_constraints(
+        4,
+        [Constraint::new(3, 0, Bound::le(3)), Constraint::new(1, 2, Bound::le(0))],
+    );
+    assert!(!a.intersects(&b));
+    assert!(!Federation::from(a).intersects(&Federation::from(b)));
+}
