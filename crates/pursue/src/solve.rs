@@ -167,6 +167,7 @@ fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json:
             "query": query,
             "elapsed_ms": statistics.elapsed.as_millis() as u64,
             "explored_states": statistics.explored_states,
+            "evaluations": statistics.evaluations,
             "interchangeable_processes": statistics.interchangeable_processes,
             "peak_memory_bytes": statistics.peak_memory_bytes,
             "strategy": size.map(|(states, rules)| serde_json::json!({"states": states, "rules": rules})),

@@ -75,8 +75,8 @@ fn a_folder_in_json() {
             status: Some(0)
             stdout:
             {"model":"models/broken.pml","skipped":"1 error (first, line 3: [unknown-name] unknown point of interest `b`)"}
-            {"bytes_per_state":"<masked>","explored_states":2,"median_ms":"<masked>","model":"models/lost.pml","peak_memory_bytes":"<masked>","peak_rss_bytes":"<masked>","profile":"paper","reason":null,"rss_bytes_per_state":"<masked>","strategy":null,"times_ms":["<masked>"],"verdict":"unfeasible"}
-            {"bytes_per_state":"<masked>","explored_states":2,"median_ms":"<masked>","model":"models/won.pml","peak_memory_bytes":"<masked>","peak_rss_bytes":"<masked>","profile":"paper","reason":null,"rss_bytes_per_state":"<masked>","strategy":{"rules":2,"states":1},"times_ms":["<masked>"],"verdict":"feasible"}
+            {"bytes_per_state":"<masked>","evaluations":1,"explored_states":2,"median_ms":"<masked>","model":"models/lost.pml","peak_memory_bytes":"<masked>","peak_rss_bytes":"<masked>","profile":"paper","reason":null,"rss_bytes_per_state":"<masked>","strategy":null,"times_ms":["<masked>"],"verdict":"unfeasible"}
+            {"bytes_per_state":"<masked>","evaluations":1,"explored_states":2,"median_ms":"<masked>","model":"models/won.pml","peak_memory_bytes":"<masked>","peak_rss_bytes":"<masked>","profile":"paper","reason":null,"rss_bytes_per_state":"<masked>","strategy":{"rules":2,"states":1},"times_ms":["<masked>"],"verdict":"feasible"}
             stderr:
         "#]],
     );
@@ -90,7 +90,7 @@ fn runs_are_repeated_for_the_median() {
         expect![[r#"
             status: Some(0)
             stdout:
-            {"bytes_per_state":"<masked>","explored_states":4,"median_ms":"<masked>","model":"models/won.pml","peak_memory_bytes":"<masked>","peak_rss_bytes":"<masked>","profile":"original","reason":null,"rss_bytes_per_state":"<masked>","strategy":{"rules":4,"states":2},"times_ms":["<masked>","<masked>","<masked>"],"verdict":"feasible"}
+            {"bytes_per_state":"<masked>","evaluations":4,"explored_states":4,"median_ms":"<masked>","model":"models/won.pml","peak_memory_bytes":"<masked>","peak_rss_bytes":"<masked>","profile":"original","reason":null,"rss_bytes_per_state":"<masked>","strategy":{"rules":4,"states":2},"times_ms":["<masked>","<masked>","<masked>"],"verdict":"feasible"}
             stderr:
         "#]],
     );

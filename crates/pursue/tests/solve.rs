@@ -26,7 +26,7 @@ fn check(args: &[&str], expect: Expect) {
                 // A run cut off by its time budget explores as far as the clock lets it.
                 let timed_out = object.get("reason").and_then(|r| r.as_str()) == Some("timeout");
                 let counts: &[&str] = if timed_out {
-                    &["elapsed_ms", "peak_memory_bytes", "explored_states"]
+                    &["elapsed_ms", "peak_memory_bytes", "explored_states", "evaluations"]
                 } else {
                     &["elapsed_ms", "peak_memory_bytes"]
                 };
@@ -123,6 +123,7 @@ fn a_lost_model_exits_one_in_json() {
                 }
               },
               "elapsed_ms": "<masked>",
+              "evaluations": 1,
               "explored_states": 2,
               "first_decisions": [],
               "interchangeable_processes": 0,
@@ -221,6 +222,7 @@ fn a_timeout_exits_three() {
             {
               "counterexample": null,
               "elapsed_ms": "<masked>",
+              "evaluations": "<masked>",
               "explored_states": "<masked>",
               "first_decisions": [],
               "interchangeable_processes": 0,
@@ -248,6 +250,7 @@ fn the_original_profile_is_selectable() {
             {
               "counterexample": null,
               "elapsed_ms": "<masked>",
+              "evaluations": 4,
               "explored_states": 4,
               "first_decisions": [
                 {
