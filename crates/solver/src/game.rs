@@ -43,8 +43,9 @@ pub(crate) type StateId = usize;
 /// this many) is expanded in a row. Evaluating after every expansion re-evaluates a predecessor
 /// once per new successor; a run lets one evaluation read several (`eb2`, paper profile:
 /// 108,783 evaluations down to 86,476). Small games keep single steps, which decide them after
-/// fewer states.
-const EXPANSIONS: usize = 64;
+/// fewer states. The bound matters only beyond 32,768 states: at 64 instead of 256,
+/// `dd-default-input` (paper profile) took 52 s instead of 43 s.
+const EXPANSIONS: usize = 256;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Kind {
