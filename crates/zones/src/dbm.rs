@@ -653,6 +653,11 @@ impl Dbm {
                         && representative[k] == k
                         && add_raw(via, bounds[k * n + j]) <= direct
                 });
+                // A lower bound of a class follows from `x_k ≥ 0`, which goes without saying,
+                // for a clock `k` of the class whose lower bound is 0: `x_k - x_j` is fixed.
+                let implied_by_non_negativity = i == 0
+                    && (0..n).any(|k| k != j && representative[k] == j && row_i[k] == LE_ZERO);
+                let redundant = redundant || implied_by_non_negativity;
                 if !redundant {
                     push(i, j);
                 }
