@@ -47,6 +47,15 @@ pub(crate) type StateId = usize;
 /// `dd-default-input` (paper profile) took 52 s instead of 43 s.
 const EXPANSIONS: usize = 256;
 
+/// A winning set built by `Pred_t` holds DBMs that the union of the others covers (on
+/// `dd-default-input`, half of the DBMs of sets of 20 or more). Dropping them costs about a
+/// subtraction each and pays where the set is read often, in a state evaluated many times,
+/// whose predecessors are too. So they are dropped from a state's eighth evaluation on, in sets
+/// of at least eight DBMs: `dd-default-input` (paper) takes 28 s instead of 45 s. `ct3b`
+/// (original), whose states are evaluated three times on average, runs 1.5 % more instructions
+/// (9.5 % when every state's sets were tried).
+const COVERED_CHECK: usize = 8;
+
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Kind {
     Reachability,
@@ -83,6 +92,7 @@ pub(crate) struct State {
     /// Its expansion was skipped because every predecessor was decided entirely; it is queued
     /// again when a predecessor that is not appears.
     deferred: bool,
+    evaluations: usize,
 }
 
 /// The part of an evaluation that depends only on a state's zone and its successors' zones.
@@ -353,6 +363,7 @@ impl Game<'_> {
         let waiting = old.deferred || if expanded { old.stale } else { !old.terminal };
         grown.predecessors = std::mem::take(&mut old.predecessors);
         grown.deferred = old.deferred;
+        grown.evaluations = old.evaluations;
         if expanded {
             grown.successors = old.successors.take();
             grown.stale = true;
@@ -436,6 +447,7 @@ impl Game<'_> {
             queued: false,
             stale: false,
             deferred: false,
+            evaluations: 0,
         })
     }
 
@@ -514,6 +526,7 @@ impl Game<'_> {
             return Ok(());
         }
         self.evaluations += 1;
+        self.states[id].evaluations += 1;
         let grown = match self.kind {
             Kind::Reachability => self.evaluate_reachability(id),
             Kind::Safety => self.evaluate_safety(id),
@@ -635,7 +648,10 @@ impl Game<'_> {
         // target's discrete state, which need not have decided the same points.
         let decided = Subtrahend::new(&state.decided);
         bad.subtract_prepared(&decided);
-        let winning = good.predt_restricted(&bad, zone);
+        let mut winning = good.predt_restricted(&bad, zone);
+        if state.evaluations >= COVERED_CHECK && winning.len() >= COVERED_CHECK {
+            winning.drop_covered();
+        }
         // So W only grows, `winning` already holds it, and what is new is `winning \ W`, which
         // one subtraction and a merge give for less than a pairwise intersection with `zone \ W`.
         debug_assert!(state.decided.is_subset_of(&winning));

@@ -293,6 +293,33 @@ impl Federation {
         self.dbms.iter().fold(Dbm::empty(self.dim), |hull, dbm| hull.convex_hull(dbm))
     }
 
+    /// Drops every DBM that the union of the others covers; the set does not change. Unions
+    /// of overlapping pieces, such as a timed predecessor's, hold many of them. Which DBMs go
+    /// depends on their order: each is tested against those that remain.
+    pub fn drop_covered(&mut self) {
+        let mut constraints: Vec<OnceCell<Vec<Constraint>>> = vec![OnceCell::new(); self.len()];
+        let mut i = 0;
+        while i < self.dbms.len() {
+            let dbm = &self.dbms[i];
+            let cover: Vec<usize> = (0..self.dbms.len())
+                .filter(|&j| j != i && self.dbms[j].may_intersect(dbm))
+                .collect();
+            // One DBM alone would include it, which the invariant excludes; and the union of
+            // the cover lies in the cover's hull.
+            let hull =
+                || cover.iter().fold(Dbm::empty(self.dim), |h, &j| h.convex_hull(&self.dbms[j]));
+            let covered = cover.len() >= 2
+                && dbm.is_subset_of(&hull())
+                && is_covered_by(dbm, cover.iter().map(|&j| (&self.dbms[j], &constraints[j])));
+            if covered {
+                self.dbms.remove(i);
+                constraints.remove(i);
+            } else {
+                i += 1;
+            }
+        }
+    }
+
     /// Merges pairs of DBMs whose union is convex (the union equals their hull), until no pair
     /// merges. The set does not change; the number of DBMs never grows.
     ///
@@ -543,22 +570,32 @@ fn is_covered(zone: &Dbm, cover: &[Dbm]) -> bool {
     if zone.is_empty() || cover.iter().any(|dbm| zone.is_subset_of(dbm)) {
         return true;
     }
+    let constraints = vec![OnceCell::new(); cover.len()];
+    is_covered_by(zone, cover.iter().zip(&constraints))
+}
+
+/// Whether `zone` is covered by the union of `cover`, whose DBMs come with a place for their
+/// minimal constraints, computed when first needed.
+fn is_covered_by<'a>(
+    zone: &Dbm,
+    cover: impl Iterator<Item = (&'a Dbm, &'a OnceCell<Vec<Constraint>>)>,
+) -> bool {
     let mut rest = vec![zone.clone()];
     let mut pieces = Vec::new();
-    for dbm in cover {
+    for (dbm, constraints) in cover {
         if !rest.iter().any(|piece| piece.may_intersect(dbm)) {
             continue;
         }
-        let constraints = dbm.minimal_constraints();
+        let constraints = constraints.get_or_init(|| dbm.minimal_constraints());
         for piece in std::mem::take(&mut rest) {
-            piece.subtract_into(dbm, &constraints, &mut pieces);
+            piece.subtract_into(dbm, constraints, &mut pieces);
         }
         rest.append(&mut pieces);
         if rest.is_empty() {
             return true;
         }
     }
-    rest.is_empty()
+    false
 }
 
 /// The hull of `a` and `b` when it equals `a ∪ b`; `a_constraints` are `a`'s minimal ones.

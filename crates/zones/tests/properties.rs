@@ -211,6 +211,40 @@ proptest! {
     }
 
     #[test]
+    fn drop_covered_keeps_the_set((a, b, seed) in two_federations()) {
+        // Each DBM of `a` cut in two along `x1 = k`, overlapping on the cut, and its pieces
+        // inside `b`'s DBMs: those are covered by the two halves without lying in either.
+        let dim = a.dim;
+        let k = (seed % (oracle::MAX_CONSTANT as u64 + 1)) as i32;
+        let mut dbms = Vec::new();
+        for dbm in a.to_federation().iter() {
+            for half in [Constraint::upper(1, Bound::le(k)), Constraint::lower(1, Bound::le(k))] {
+                let mut piece = dbm.clone();
+                if piece.constrain(half) {
+                    dbms.push(piece);
+                }
+            }
+            for inside in b.to_federation().iter() {
+                let mut piece = dbm.clone();
+                if piece.intersect(inside) {
+                    dbms.push(piece);
+                }
+            }
+        }
+        let covered = Federation::from_dbms(dim, dbms);
+        let mut dropped = covered.clone();
+        dropped.drop_covered();
+        prop_assert!(dropped.len() <= covered.len());
+        check_against(&dropped, dim, seed, |p| contains(&covered, p))?;
+        prop_assert!(dropped.set_eq(&covered));
+        for (index, dbm) in dropped.iter().enumerate() {
+            let others = dropped.iter().enumerate().filter(|&(other, _)| other != index);
+            let others = Federation::from_dbms(dim, others.map(|(_, d)| d.clone()));
+            prop_assert!(!others.includes_dbm(dbm), "{:?} is covered by the others", dbm);
+        }
+    }
+
+    #[test]
     fn zone_minus_is_subtraction_in_disjoint_pieces((a, b, seed) in two_federations()) {
         let (fa, fb) = (a.to_federation(), b.to_federation());
         let zone = fa.convex_hull();

@@ -207,6 +207,24 @@ fn reduce_merges_convex_unions() {
 }
 
 #[test]
+fn drop_covered_keeps_the_set_with_fewer_dbms() {
+    // `y<=4` lies in the union of the other two, though in neither.
+    check_unary(
+        3,
+        "(x<=2 && y<=5) || (x>=1 && y<=5) || y<=4",
+        Federation::drop_covered,
+        expect!["(x<=2 && y<=5) || (1<=x && y<=5)"],
+    );
+    // Which DBMs go depends on their order: here the first, which the other two cover.
+    check_unary(
+        3,
+        "(x<=2 && y<=5) || (x>=1 && y<=5) || (x<=1 && y<=6)",
+        Federation::drop_covered,
+        expect!["(1<=x && y<=5) || (x<=1 && y<=6)"],
+    );
+}
+
+#[test]
 fn extrapolation_and_points() {
     // The diagonal ties x to y, whose constant 7 is below its maximum.
     check_unary(
