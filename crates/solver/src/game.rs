@@ -44,7 +44,7 @@ pub(crate) type StateId = usize;
 /// once per new successor; a run lets one evaluation read several (`eb2`, paper profile:
 /// 108,783 evaluations down to 86,476). Small games keep single steps, which decide them after
 /// fewer states. The bound matters only beyond 32,768 states: at 64 instead of 256,
-/// `dd-default-input` (paper profile) took 52 s instead of 43 s.
+/// `dd-default-input` (paper profile) took 52 s instead of 44 s, before [`COVERED_CHECK`].
 const EXPANSIONS: usize = 256;
 
 /// A winning set built by `Pred_t` holds DBMs that the union of the others covers (on
@@ -92,6 +92,7 @@ pub(crate) struct State {
     /// Its expansion was skipped because every predecessor was decided entirely; it is queued
     /// again when a predecessor that is not appears.
     deferred: bool,
+    /// How often it was evaluated (see [`COVERED_CHECK`]).
     evaluations: usize,
 }
 
