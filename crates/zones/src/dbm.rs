@@ -645,7 +645,7 @@ impl Dbm {
                 if direct == INFINITY {
                     continue;
                 }
-                let redundant = (0..n).any(|k| {
+                let implied_through_another_class = (0..n).any(|k| {
                     let via = row_i[k];
                     via != INFINITY
                         && k != i
@@ -655,10 +655,11 @@ impl Dbm {
                 });
                 // A lower bound of a class follows from `x_k ≥ 0`, which goes without saying,
                 // for a clock `k` of the class whose lower bound is 0: `x_k - x_j` is fixed.
-                let implied_by_non_negativity = i == 0
-                    && (0..n).any(|k| k != j && representative[k] == j && row_i[k] == LE_ZERO);
-                let redundant = redundant || implied_by_non_negativity;
-                if !redundant {
+                let implied_by_non_negativity = || {
+                    i == 0
+                        && (0..n).any(|k| k != j && representative[k] == j && row_i[k] == LE_ZERO)
+                };
+                if !implied_through_another_class && !implied_by_non_negativity() {
                     push(i, j);
                 }
             }

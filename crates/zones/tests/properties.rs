@@ -216,6 +216,7 @@ proptest! {
         // inside `b`'s DBMs: those are covered by the two halves without lying in either.
         let dim = a.dim;
         let k = (seed % (oracle::MAX_CONSTANT as u64 + 1)) as i32;
+        let fb = b.to_federation();
         let mut dbms = Vec::new();
         for dbm in a.to_federation().iter() {
             for half in [Constraint::upper(1, Bound::le(k)), Constraint::lower(1, Bound::le(k))] {
@@ -224,7 +225,7 @@ proptest! {
                     dbms.push(piece);
                 }
             }
-            for inside in b.to_federation().iter() {
+            for inside in fb.iter() {
                 let mut piece = dbm.clone();
                 if piece.intersect(inside) {
                     dbms.push(piece);
