@@ -107,7 +107,7 @@ pub(crate) fn summarise(
         values: network.initial_values().into(),
     };
     let mut decisions: Vec<(Interval, Decision)> = Vec::new();
-    if let Some(state) = strategy.states.iter().find(|s| s.state == initial) {
+    if let Some(state) = strategy.states.iter().find(|s| s.matches(&initial)) {
         for rule in &state.rules {
             let waits = rule.action == Action::Wait;
             let (agent, action, sources) = match &rule.action {

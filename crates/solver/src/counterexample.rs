@@ -72,7 +72,7 @@ impl Counterexample {
                 "{}  {player}  {}  ->  {}",
                 step.time,
                 move_text(network, &movement),
-                state_text(network, &step.state)
+                state_text(network, &step.state, &[], &[])
             );
         }
         let _ = match &self.end {
@@ -441,7 +441,12 @@ impl<'g> Player<'g, '_> {
         let distance = self.distances();
         let mut symbolic = initial;
         let mut concrete = self.initial();
-        let mut visited = HashMap::from([((initial, self.frame.clone()), None)]);
+        // The play's own discrete state too: the symbolic state holds a dead process at the
+        // first location of its class.
+        let key = |symbolic: StateId, frame: &Option<Permutation>, concrete: &Concrete| {
+            (symbolic, frame.clone(), concrete.locations.clone(), concrete.values.clone())
+        };
+        let mut visited = HashMap::from([(key(initial, &self.frame, &concrete), None)]);
         while self.steps.len() < MAX_STEPS {
             let state = &self.game.states[symbolic];
             if contains(&state.decided, &concrete.clocks) {
@@ -552,8 +557,8 @@ impl<'g> Player<'g, '_> {
                     concrete = reached;
                     symbolic = target;
                     let step = self.steps.len() - 1;
-                    // Back in a symbolic state, in the same frame: in the same discrete state.
-                    let key = (symbolic, self.frame.clone());
+                    // Back in a symbolic state, in the same frame and the same discrete state.
+                    let key = key(symbolic, &self.frame, &concrete);
                     if let Some(&back_to) = visited.get(&key) {
                         return Ok(Some(self.finish(PlayEnd::Cycle { back_to })));
                     }
@@ -573,8 +578,22 @@ impl<'g> Player<'g, '_> {
     ) -> Result<Option<Step>, Overflow> {
         let state = &self.game.states[from];
         let transition = &self.game.transitions_of(state.discrete)[index];
-        let edges = &self.game.product.moves[transition.id.0 as usize].edges;
-        Ok(self.semantics.steps(at)?.into_iter().find(|s| &s.edges == edges))
+        let mut edges = self.game.product.moves[transition.id.0 as usize].edges.clone();
+        // A dead process moves from where the play has it, by the edge that does the same.
+        let product = &self.game.product;
+        let symbolic = product.discrete(state.discrete);
+        for (process, edge) in edges.iter_mut() {
+            let (here, there) =
+                (symbolic.locations[process.index()], at.locations[process.index()]);
+            if here != there {
+                let network = product.network;
+                match product.dead.corresponding_edge(network, process.index(), *edge, there) {
+                    Some(corresponding) => *edge = corresponding,
+                    None => return Ok(None),
+                }
+            }
+        }
+        Ok(self.semantics.steps(at)?.into_iter().find(|s| s.edges == edges))
     }
 
     /// The state the move `index` of `from` leads to from `at`, in the frame of its target.

@@ -11,6 +11,7 @@ use pursue_tga::{
 use pursue_zones::{Bound, Constraint, Dbm, Federation, Strictness};
 
 use crate::SolveError;
+use crate::dead::DeadProcesses;
 use crate::extrapolation::{ClockBounds, INACTIVE};
 use crate::symmetry::{Permutation, Symmetry};
 
@@ -73,6 +74,7 @@ pub(crate) struct Product<'n> {
     pub(crate) moves: Vec<Move>,
     move_index: HashMap<Move, MoveId>,
     pub(crate) symmetry: Symmetry,
+    pub(crate) dead: DeadProcesses,
     /// The permutations of the moves into states that are not canonical, each with its inverse.
     permutations: Vec<(Permutation, Permutation)>,
     permutation_index: HashMap<Permutation, u32>,
@@ -111,6 +113,7 @@ impl<'n> Product<'n> {
         network: &'n Network,
         bounds: ClockBounds,
         symmetry: Symmetry,
+        dead: DeadProcesses,
     ) -> Result<Self, SolveError> {
         let clock_count = network.clock_count();
         let mut invariants = Vec::new();
@@ -157,6 +160,7 @@ impl<'n> Product<'n> {
             moves: Vec::new(),
             move_index: HashMap::new(),
             symmetry,
+            dead,
             permutations: Vec::new(),
             permutation_index: HashMap::new(),
         })
@@ -184,10 +188,11 @@ impl<'n> Product<'n> {
     /// The initial state's canonical form, and the permutation that maps the initial state to
     /// it when it is not canonical.
     pub(crate) fn initial(&mut self) -> (DiscreteId, Option<Permutation>) {
-        let state = DiscreteState {
+        let mut state = DiscreteState {
             locations: self.network.initial_locations().into(),
             values: self.network.initial_values().into(),
         };
+        self.dead.collapse(self.network, &mut state);
         self.intern_canonical(state)
     }
 
@@ -456,7 +461,8 @@ impl<'n> Product<'n> {
                 }
             }
         }
-        let state = DiscreteState { locations, values };
+        let mut state = DiscreteState { locations, values };
+        self.dead.collapse(network, &mut state);
         let (target, permutation) = if error.is_some() {
             (DiscreteId(u32::MAX), None)
         } else {

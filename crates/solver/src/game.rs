@@ -31,6 +31,7 @@ use pursue_zones::{Bound, Dbm, Federation, Subtrahend};
 
 use crate::budget::{Budget, Progress};
 use crate::counterexample;
+use crate::dead::DeadProcesses;
 use crate::explore::{DiscreteId, Product, Transition};
 use crate::extrapolation::ClockBounds;
 use crate::strategy::{self, RawRule};
@@ -162,7 +163,15 @@ pub(crate) fn solve(
     } else {
         Symmetry::detect(network, query)
     };
-    let product = Product::new(network, bounds, symmetry)?;
+    // Not where strategies keep UPPAAL-TIGA's form (`full_propagation`), nor where a
+    // permutation would have to map the classes of dead processes.
+    let dead =
+        if options.without_dead_processes || options.full_propagation || !symmetry.is_trivial() {
+            DeadProcesses::none()
+        } else {
+            DeadProcesses::detect(network, query)
+        };
+    let product = Product::new(network, bounds, symmetry, dead)?;
     let kind = if query.goal.is_some() { Kind::Reachability } else { Kind::Safety };
     let mut game = Game {
         kind,

@@ -14,6 +14,7 @@
 mod budget;
 mod condition;
 mod counterexample;
+mod dead;
 mod explore;
 mod extrapolation;
 mod game;
@@ -92,6 +93,9 @@ pub struct SolveOptions<'a> {
     /// canonical state per permutation class (docs/solver.md). With [`Self::full_propagation`],
     /// there is no symmetry reduction either.
     pub without_symmetry: bool,
+    /// Keep exploring the moves of processes that can no longer affect the game, instead of
+    /// taking them out of the discrete state (docs/solver.md, "Dead processes").
+    pub without_dead_processes: bool,
 }
 
 /// The answer.

@@ -186,6 +186,17 @@ type StateKey = (Vec<LocationId>, Vec<i32>);
 /// A strategy read back from [`crate::Strategy::to_json`].
 pub struct LoadedStrategy {
     states: HashMap<StateKey, Vec<LoadedRule>>,
+    /// States with dead processes, in order.
+    patterns: Vec<Pattern>,
+}
+
+/// A strategy state with dead processes.
+struct Pattern {
+    /// Per process: the locations where the rules hold.
+    locations: Vec<Vec<LocationId>>,
+    /// Per variable: its value, `None` for any.
+    values: Vec<Option<i32>>,
+    rules: Vec<LoadedRule>,
 }
 
 impl LoadedStrategy {
@@ -194,6 +205,7 @@ impl LoadedStrategy {
         json: &serde_json::Value,
     ) -> Result<LoadedStrategy, String> {
         let mut states = HashMap::new();
+        let mut patterns = Vec::new();
         let empty = Vec::new();
         for state in json["states"].as_array().unwrap_or(&empty) {
             let mut locations = Vec::new();
@@ -202,13 +214,18 @@ impl LoadedStrategy {
             {
                 let template = network.templates.get(process).ok_or("too many processes")?;
                 let name = entry["location"].as_str().ok_or("a location without a name")?;
-                locations.push(template.find_location(name).ok_or("an unknown location")?);
+                let mut class = vec![template.find_location(name).ok_or("an unknown location")?];
+                for other in entry["equivalent"].as_array().unwrap_or(&empty) {
+                    let name = other.as_str().ok_or("a location without a name")?;
+                    class.push(template.find_location(name).ok_or("an unknown location")?);
+                }
+                locations.push(class);
             }
-            let values: Vec<i32> = state["variables"]
+            let values: Vec<Option<i32>> = state["variables"]
                 .as_array()
                 .unwrap_or(&empty)
                 .iter()
-                .map(|v| v["value"].as_i64().unwrap_or(0) as i32)
+                .map(|v| v["value"].as_i64().map(|v| v as i32))
                 .collect();
             let mut rules = Vec::new();
             for rule in state["rules"].as_array().unwrap_or(&empty) {
@@ -246,9 +263,18 @@ impl LoadedStrategy {
                 };
                 rules.push(LoadedRule { zone, plan });
             }
-            states.insert((locations, values), rules);
+            let exact_locations = locations.iter().all(|class| class.len() == 1);
+            match values.iter().copied().collect::<Option<Vec<i32>>>() {
+                Some(exact_values) if exact_locations => {
+                    states.insert(
+                        (locations.into_iter().map(|c| c[0]).collect(), exact_values),
+                        rules,
+                    );
+                }
+                _ => patterns.push(Pattern { locations, values, rules }),
+            }
         }
-        Ok(LoadedStrategy { states })
+        Ok(LoadedStrategy { states, patterns })
     }
 }
 
@@ -516,9 +542,24 @@ impl Semantics<'_> {
     }
 }
 
+/// Whether `actual` fits `pattern`, `None` fitting anything.
+fn fits(pattern: &Option<i32>, actual: &i32) -> bool {
+    pattern.is_none_or(|p| p == *actual)
+}
+
 impl Simulator<'_> {
     fn rules(&self, state: &Concrete) -> Option<&Vec<LoadedRule>> {
-        self.strategy.states.get(&(state.locations.clone(), state.values.clone()))
+        let strategy = self.strategy;
+        let exact = strategy.states.get(&(state.locations.clone(), state.values.clone()));
+        exact.or_else(|| {
+            let matches = |pattern: &&Pattern| {
+                pattern.locations.len() == state.locations.len()
+                    && pattern.values.len() == state.values.len()
+                    && pattern.locations.iter().zip(&state.locations).all(|(c, l)| c.contains(l))
+                    && pattern.values.iter().zip(&state.values).all(|(p, a)| fits(p, a))
+            };
+            strategy.patterns.iter().find(matches).map(|pattern| &pattern.rules)
+        })
     }
 
     fn rule_at<'r>(

@@ -21,7 +21,7 @@
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::fmt::Write;
 
-use pursue_tga::{Edge, Network, Synchronisation};
+use pursue_tga::{Edge, LocationId, Network, Synchronisation, TemplateId, VariableId};
 use pursue_zones::{Dbm, Federation};
 use serde::Serialize;
 
@@ -55,8 +55,40 @@ pub struct Rule {
 #[derive(Clone, Debug)]
 pub struct StrategyState {
     pub state: DiscreteState,
+    /// The processes that take no further part in the game (docs/solver.md, "Dead processes"),
+    /// each with the locations that behave as its location in `state` does: the rules hold at
+    /// all of them, whatever the variables in `any_value` hold.
+    pub equivalent_locations: Vec<(TemplateId, Vec<LocationId>)>,
+    /// Sorted.
+    pub any_value: Vec<VariableId>,
     /// Disjoint zones.
     pub rules: Vec<Rule>,
+}
+
+impl StrategyState {
+    /// Whether the rules apply in `state`, a state of the network.
+    pub fn matches(&self, state: &DiscreteState) -> bool {
+        let location_fits = |(process, (own, other)): (usize, (&LocationId, &LocationId))| {
+            own == other
+                || self
+                    .equivalent_locations
+                    .iter()
+                    .any(|(p, class)| p.index() == process && class.contains(other))
+        };
+        let value_fits = |(variable, (own, other)): (usize, (&i32, &i32))| {
+            own == other || self.any_value.binary_search(&VariableId(variable as u32)).is_ok()
+        };
+        self.state.locations.len() == state.locations.len()
+            && self.state.values.len() == state.values.len()
+            && self
+                .state
+                .locations
+                .iter()
+                .zip(state.locations.iter())
+                .enumerate()
+                .all(location_fits)
+            && self.state.values.iter().zip(state.values.iter()).enumerate().all(value_fits)
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -271,7 +303,11 @@ pub(crate) fn extract(
             .into_iter()
             .map(|(action, zone)| Rule { zone, action: network_action(game, action, None) })
             .collect();
-        states.push(StrategyState { state: game.product.discrete_states[slot].clone(), rules });
+        let state = game.product.discrete_states[slot].clone();
+        let (classes, any_value) = game.product.dead.describe(game.product.network, &state);
+        let equivalent_locations =
+            classes.into_iter().map(|(p, class)| (TemplateId(p as u32), class)).collect();
+        states.push(StrategyState { state, equivalent_locations, any_value, rules });
     }
     Ok(Strategy { kind, states })
 }
@@ -333,7 +369,8 @@ fn unfold(
         };
         if met.insert(state.clone()) {
             let rules = renamed_rules(game, rules, back.as_ref());
-            states.push(StrategyState { state, rules });
+            let (equivalent_locations, any_value) = (Vec::new(), Vec::new());
+            states.push(StrategyState { state, equivalent_locations, any_value, rules });
         }
         let transitions = game.transitions_of(discrete);
         for &(index, target) in game.states[id].successors.iter().flatten() {
@@ -371,7 +408,7 @@ impl Strategy {
 
     /// The rule whose zone holds the valuation `values[k - 1] / scale` of clock `k`.
     pub fn rule_at(&self, state: &DiscreteState, values: &[i64], scale: i64) -> Option<&Rule> {
-        let strategy_state = self.states.iter().find(|s| &s.state == state)?;
+        let strategy_state = self.states.iter().find(|s| s.matches(state))?;
         strategy_state.rules.iter().find(|rule| rule.zone.contains_scaled(values, scale))
     }
 
@@ -384,7 +421,9 @@ impl Strategy {
             StrategyKind::Safety => "Strategy to avoid losing:\n",
         });
         for state in &self.states {
-            let _ = write!(out, "\nState: {}\n", state_text(network, &state.state));
+            let state_text =
+                state_text(network, &state.state, &state.equivalent_locations, &state.any_value);
+            let _ = write!(out, "\nState: {state_text}\n");
             for rule in &state.rules {
                 let zone = zone_text(&rule.zone, &names);
                 match &rule.action {
@@ -419,9 +458,17 @@ impl Strategy {
                     .enumerate()
                     .map(|(process, location)| {
                         let template = &network.templates[process];
+                        let equivalent = state
+                            .equivalent_locations
+                            .iter()
+                            .find(|(p, _)| p.index() == process)
+                            .map(|(_, class)| {
+                                class.iter().map(|&l| template.location(l).name.clone()).collect()
+                            });
                         JsonLocation {
                             process: template.name.clone(),
                             location: template.location(*location).name.clone(),
+                            equivalent: equivalent.unwrap_or_default(),
                         }
                     })
                     .collect(),
@@ -429,9 +476,14 @@ impl Strategy {
                     .variables
                     .iter()
                     .zip(state.state.values.iter())
-                    .map(|(variable, value)| JsonVariable {
+                    .enumerate()
+                    .map(|(index, (variable, value))| JsonVariable {
                         name: variable.name.clone(),
-                        value: *value,
+                        value: state
+                            .any_value
+                            .binary_search(&VariableId(index as u32))
+                            .is_err()
+                            .then_some(*value),
                     })
                     .collect(),
                 rules: state
@@ -495,12 +547,16 @@ struct JsonState {
 struct JsonLocation {
     process: String,
     location: String,
+    /// For a dead process: every location where the rules hold too, `location` among them.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    equivalent: Vec<String>,
 }
 
 #[derive(Serialize)]
 struct JsonVariable {
     name: String,
-    value: i32,
+    /// `null` where the value does not matter.
+    value: Option<i32>,
 }
 
 #[derive(Serialize)]
@@ -553,16 +609,37 @@ fn zone_text(zone: &Federation, names: &[String]) -> String {
     if zone.len() == 1 { format!("({text})") } else { text }
 }
 
-/// `( P.l Q.m ) v=1 w=0`, as UPPAAL-TIGA prints a discrete state.
-pub(crate) fn state_text(network: &Network, state: &DiscreteState) -> String {
+/// `( P.l Q.m ) v=1 w=0`, as UPPAAL-TIGA prints a discrete state; `P.(l|m)` for the locations
+/// of a dead process where the rules hold alike, and `v=*` where the value does not matter.
+pub(crate) fn state_text(
+    network: &Network,
+    state: &DiscreteState,
+    equivalent_locations: &[(TemplateId, Vec<LocationId>)],
+    any_value: &[VariableId],
+) -> String {
     let mut out = String::from("(");
     for (process, location) in state.locations.iter().enumerate() {
         let template = &network.templates[process];
-        let _ = write!(out, " {}.{}", template.name, template.location(*location).name);
+        let class = equivalent_locations.iter().find(|(p, _)| p.index() == process);
+        match class {
+            Some((_, class)) if class.len() > 1 => {
+                let names: Vec<&str> =
+                    class.iter().map(|&l| template.location(l).name.as_str()).collect();
+                let _ = write!(out, " {}.({})", template.name, names.join("|"));
+            }
+            _ => {
+                let _ = write!(out, " {}.{}", template.name, template.location(*location).name);
+            }
+        }
     }
     out.push_str(" )");
-    for (variable, value) in network.variables.iter().zip(state.values.iter()) {
-        let _ = write!(out, " {}={value}", variable.name);
+    for (index, (variable, value)) in network.variables.iter().zip(state.values.iter()).enumerate()
+    {
+        if any_value.binary_search(&VariableId(index as u32)).is_ok() {
+            let _ = write!(out, " {}=*", variable.name);
+        } else {
+            let _ = write!(out, " {}={value}", variable.name);
+        }
     }
     out
 }

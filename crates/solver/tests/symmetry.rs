@@ -173,8 +173,16 @@ fn compare(seed: u64) -> Result<Option<Compared>, String> {
     };
     let Ok(expected) = solve_by_regions(&network, &query, 200_000) else { return Ok(None) };
     let solved = |without_symmetry| {
-        solve(&network, &query, SolveOptions { without_symmetry, ..SolveOptions::default() })
-            .map_err(|e| format!("{e}\n{}", describe()))
+        solve(
+            &network,
+            &query,
+            SolveOptions {
+                without_symmetry,
+                without_dead_processes: without_symmetry,
+                ..SolveOptions::default()
+            },
+        )
+        .map_err(|e| format!("{e}\n{}", describe()))
     };
     let reduced: Solution = solved(false)?;
     let full = solved(true)?;
@@ -385,7 +393,11 @@ fn copies_are_found_only_where_swapping_them_changes_nothing() {
     for (name, variant) in variants {
         let (network, query) = team(variant);
         let solved = |without_symmetry| {
-            let options = SolveOptions { without_symmetry, ..SolveOptions::default() };
+            let options = SolveOptions {
+                without_symmetry,
+                without_dead_processes: without_symmetry,
+                ..SolveOptions::default()
+            };
             solve(&network, &query, options).expect("a valid game")
         };
         let (reduced, full) = (solved(false), solved(true));
@@ -419,7 +431,11 @@ fn a_query_naming_undeclared_ids_is_answered_as_without_the_reduction() {
     for goal in [nowhere, late] {
         let query = Query { safe: Condition::Bool(true), goal: Some(goal) };
         let solved = |without_symmetry| {
-            let options = SolveOptions { without_symmetry, ..SolveOptions::default() };
+            let options = SolveOptions {
+                without_symmetry,
+                without_dead_processes: without_symmetry,
+                ..SolveOptions::default()
+            };
             solve(&network, &query, options).map(|solution| solution.verdict)
         };
         assert_eq!(solved(false), solved(true));
