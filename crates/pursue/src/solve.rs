@@ -169,6 +169,7 @@ fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json:
             "explored_states": statistics.explored_states,
             "evaluations": statistics.evaluations,
             "interchangeable_processes": statistics.interchangeable_processes,
+            "self_contained_processes": statistics.self_contained_processes,
             "peak_memory_bytes": statistics.peak_memory_bytes,
             "strategy": size.map(|(states, rules)| serde_json::json!({"states": states, "rules": rules})),
             "reason": reason,
@@ -206,6 +207,13 @@ fn report(query: &str, solution: &Solution, explained: Option<&Explained>, json:
             outln!(
                 "symmetry: {} processes are copies of one another; one state per permutation",
                 statistics.interchangeable_processes
+            );
+        }
+        if statistics.self_contained_processes > 0 {
+            outln!(
+                "dead processes: {} processes can die; once nothing reads them, only the class \
+                 of their location is kept",
+                statistics.self_contained_processes
             );
         }
         if let Some((states, rules)) = size {

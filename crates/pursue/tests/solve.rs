@@ -130,6 +130,7 @@ fn a_lost_model_exits_one_in_json() {
               "peak_memory_bytes": "<masked>",
               "query": "control: A<> reachObj.win",
               "reason": null,
+              "self_contained_processes": 0,
               "strategy": null,
               "unfeasible_objectives": [
                 {
@@ -229,6 +230,7 @@ fn a_timeout_exits_three() {
               "peak_memory_bytes": "<masked>",
               "query": "control: A[ !reachObj.late && !obj.lose && !(SvaultOpen == 1 && (SalarmArmed == 1 || SlightsOn == 0)) && !(patrolBot.lobby && cleaner.lobby || patrolBot.gallery && (cleaner.gallery || cleaner.doing_mop_in_gallery) || patrolBot.hall && (cleaner.hall || cleaner.doing_mop_in_hall) || (patrolBot.vault || patrolBot.doing_checkVault_in_vault) && (cleaner.vault || cleaner.doing_mop_in_vault) || patrolBot.going_lobby_to_gallery && cleaner.going_gallery_to_lobby || patrolBot.going_gallery_to_lobby && cleaner.going_lobby_to_gallery || patrolBot.going_lobby_to_hall && cleaner.going_hall_to_lobby || patrolBot.going_hall_to_lobby && cleaner.going_lobby_to_hall) U reachObj.win ]",
               "reason": "timeout",
+              "self_contained_processes": 0,
               "strategy": null,
               "unfeasible_objectives": [],
               "unfeasible_objectives_complete": null,
@@ -286,6 +288,7 @@ fn the_original_profile_is_selectable() {
               "peak_memory_bytes": "<masked>",
               "query": "control: A<> reachObj.win",
               "reason": null,
+              "self_contained_processes": 0,
               "strategy": {
                 "rules": 4,
                 "states": 2

@@ -215,6 +215,10 @@ impl DeadProcesses {
         }
     }
 
+    pub(crate) fn self_contained_processes(&self) -> usize {
+        self.candidates.len()
+    }
+
     /// Moves the processes that are dead in `state` to the first location of their class and
     /// sets their variables to their initial values.
     pub(crate) fn collapse(&mut self, network: &Network, state: &mut DiscreteState) {

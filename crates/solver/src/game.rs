@@ -278,6 +278,7 @@ pub(crate) fn solve(
         reexpanded_states: game.reopened,
         pruned_states: game.states.iter().filter(|s| s.deferred).count(),
         interchangeable_processes: game.product.symmetry.interchangeable_processes(),
+        self_contained_processes: game.product.dead.self_contained_processes(),
         elapsed: budget.elapsed(),
         peak_memory_bytes: game.peak_memory_bytes,
     };

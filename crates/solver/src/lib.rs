@@ -158,6 +158,9 @@ pub struct Statistics {
     pub pruned_states: usize,
     /// Processes that are copies of others, whose permutations the solver explored only once.
     pub interchangeable_processes: usize,
+    /// Processes that can die: once nothing reads them any more, only the class of their
+    /// location is kept (docs/solver.md, "Dead processes").
+    pub self_contained_processes: usize,
     pub elapsed: Duration,
     /// The largest estimate of the solver's data, in bytes.
     pub peak_memory_bytes: u64,
