@@ -146,3 +146,24 @@ fn the_speed_must_be_given_once() {
         assert!(output.stdout.is_empty(), "{args:?}");
     }
 }
+
+/// The thieves are self-contained, and a caught thief is a dead process: the game with two
+/// thieves explores 2,232 symbolic states, where keeping the caught thief's location and
+/// variable took 3,984 (docs/solver.md, "Dead processes").
+#[test]
+fn a_caught_thief_takes_no_further_part() {
+    let folder = folder();
+    let name = "dead-2--slow.pml";
+    let written = common::run(
+        &folder,
+        &["generate", "catch-the-thief", "--thieves", "2", "--slow", "-o", name],
+    );
+    assert_eq!(written.status.code(), Some(0));
+    let output = common::run(&folder, &["solve", "--format", "json", name]);
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let summary = format!(
+        "{} after {} states; {} processes can die",
+        json["verdict"], json["explored_states"], json["self_contained_processes"]
+    );
+    expect![[r#""unfeasible" after 2232 states; 2 processes can die"#]].assert_eq(&summary);
+}

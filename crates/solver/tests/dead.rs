@@ -4,17 +4,19 @@
 //! and queries of both kinds.
 
 mod random;
+mod reduced;
 
 use expect_test::{Expect, expect};
 use proptest::prelude::*;
 use pursue_solver::reference::solve_by_regions;
-use pursue_solver::simulate::{LoadedStrategy, replay, simulate};
+use pursue_solver::simulate::replay;
 use pursue_solver::{Condition, Query, Solution, SolveOptions, Verdict, solve};
 use pursue_tga::{
     ClockConstraint, Edge, Expr, Location, LocationId, Network, Relation, Template, TemplateId,
     UpperBound,
 };
 use random::{Dice, RELATIONS};
+use reduced::Compared;
 
 fn random_game(seed: u64) -> (Network, Query) {
     let mut dice = Dice(seed);
@@ -153,13 +155,6 @@ fn random_game(seed: u64) -> (Network, Query) {
     (network, query)
 }
 
-/// What one seed showed.
-struct Compared {
-    verdict: Verdict,
-    reduced_states: usize,
-    full_states: usize,
-}
-
 /// Solves the game of `seed` by regions, and by zones with and without taking dead processes
 /// out; all must agree, the reduced run's counterexample must replay on the network and its
 /// strategy must never lose there. `None` when the region solver gives up.
@@ -183,21 +178,7 @@ fn compare(seed: u64) -> Result<Option<Compared>, String> {
             describe()
         ));
     }
-    if let Some(play) = &reduced.counterexample {
-        replay(&network, &query, play)
-            .map_err(|e| format!("{e}\n{}\n{}", play.to_text(&network), describe()))?;
-    }
-    if let Some(strategy) = &reduced.strategy {
-        let loaded = LoadedStrategy::from_json(&network, &strategy.to_json(&network))?;
-        let report = simulate(&network, &query, &loaded, 40, 60, seed | 1);
-        if let Some(loss) = report.losses.first() {
-            return Err(format!(
-                "the strategy lost: {loss}\n{}\n{}",
-                strategy.to_text(&network),
-                describe()
-            ));
-        }
-    }
+    reduced::plays_on_the_network(&network, &query, &reduced, seed, &describe)?;
     Ok(Some(Compared {
         verdict: expected,
         reduced_states: reduced.statistics.explored_states,

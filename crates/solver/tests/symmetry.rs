@@ -3,16 +3,18 @@
 //! the copies' variables, and a query that treats every copy alike.
 
 mod random;
+mod reduced;
 
 use proptest::prelude::*;
 use pursue_solver::reference::solve_by_regions;
-use pursue_solver::simulate::{LoadedStrategy, replay, simulate};
+use pursue_solver::simulate::{LoadedStrategy, simulate};
 use pursue_solver::{Condition, Query, Solution, SolveOptions, Verdict, solve};
 use pursue_tga::{
     ClockConstraint, Edge, Expr, Location, LocationId, Network, Relation, Template, TemplateId,
     UpperBound, VariableId,
 };
 use random::{Dice, RELATIONS};
+use reduced::Compared;
 
 /// One edge of the copied template, in terms of "its own clock" and "its own variable".
 struct EdgeShape {
@@ -156,13 +158,6 @@ fn random_symmetric_game(seed: u64) -> (Network, Query) {
     (network, query)
 }
 
-/// What one seed showed.
-struct Compared {
-    verdict: Verdict,
-    reduced_states: usize,
-    full_states: usize,
-}
-
 /// Solves the game of `seed` by regions, by zones with and without symmetry reduction; all
 /// must agree, the reduced run's counterexample must replay and its strategy never lose. `None`
 /// when the region solver gives up.
@@ -202,22 +197,7 @@ fn compare(seed: u64) -> Result<Option<Compared>, String> {
             describe()
         ));
     }
-    if let Some(play) = &reduced.counterexample {
-        replay(&network, &query, play).map_err(|e| format!("{e}\n{play:?}\n{}", describe()))?;
-    } else if expected == Verdict::Unfeasible {
-        return Err(format!("no counterexample\n{}", describe()));
-    }
-    if let Some(strategy) = &reduced.strategy {
-        let loaded = LoadedStrategy::from_json(&network, &strategy.to_json(&network))?;
-        let report = simulate(&network, &query, &loaded, 40, 60, seed | 1);
-        if let Some(loss) = report.losses.first() {
-            return Err(format!(
-                "the strategy lost: {loss}\n{}\n{}",
-                strategy.to_text(&network),
-                describe()
-            ));
-        }
-    }
+    reduced::plays_on_the_network(&network, &query, &reduced, seed, &describe)?;
     Ok(Some(Compared {
         verdict: expected,
         reduced_states: reduced.statistics.explored_states,
