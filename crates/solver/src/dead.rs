@@ -62,10 +62,32 @@ pub(crate) struct DeadProcesses {
     /// Per variable: whether a candidate owns it.
     owned: Vec<bool>,
     readers: Vec<Reader>,
+    /// Per process that is not a candidate, per edge: the conjuncts of its integer guard, each
+    /// with the variables it reads.
+    conjuncts: Vec<Vec<Vec<Conjunct>>>,
     /// `(P, L)`: the goal holds when process `P` is in `L`.
     goal_locations: Vec<(usize, LocationId)>,
+    /// Per goal location, per location of its process: per channel, whether every broadcast on
+    /// it takes the process into the goal ([`must_receive_into`]).
+    winning_channels: Vec<Vec<Vec<bool>>>,
     /// Per live key (the locations and values of the other processes): the dead candidates.
     cache: HashMap<LivePart, Box<[usize]>>,
+}
+
+/// A conjunct of a guard and the variables it reads, sorted.
+struct Conjunct {
+    expr: Expr,
+    variables: Vec<VariableId>,
+}
+
+impl Conjunct {
+    fn new(expr: &Expr) -> Conjunct {
+        let mut variables = Vec::new();
+        expr.variables(&mut variables);
+        variables.sort();
+        variables.dedup();
+        Conjunct { expr: expr.clone(), variables }
+    }
 }
 
 /// The locations of the processes that are not candidates, and the variables no candidate owns.
@@ -85,7 +107,9 @@ impl DeadProcesses {
             is_candidate: Vec::new(),
             owned: Vec::new(),
             readers: Vec::new(),
+            conjuncts: Vec::new(),
             goal_locations: Vec::new(),
+            winning_channels: Vec::new(),
             cache: HashMap::new(),
         }
     }
@@ -201,16 +225,46 @@ impl DeadProcesses {
             _ => Vec::new(),
         };
         // A query may name processes the network lacks; such an atom never holds.
-        let goal_locations = goal_locations
+        let goal_locations: Vec<(usize, LocationId)> = goal_locations
             .into_iter()
             .filter(|&(process, _)| is_candidate.get(process) == Some(&false))
+            .collect();
+        let winning_channels = goal_locations
+            .iter()
+            .map(|&(process, goal)| {
+                (0..network.templates[process].locations.len() as u32)
+                    .map(|from| {
+                        (0..network.channels.len())
+                            .map(|c| must_receive_into(network, process, LocationId(from), c, goal))
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect();
+        let conjuncts = network
+            .templates
+            .iter()
+            .enumerate()
+            .map(|(process, template)| {
+                let of = |edge: &pursue_tga::Edge| {
+                    let mut parts = Vec::new();
+                    split_conjuncts(&edge.guard, &mut parts);
+                    parts.into_iter().map(Conjunct::new).collect()
+                };
+                match is_candidate[process] {
+                    true => Vec::new(),
+                    false => template.edges.iter().map(of).collect(),
+                }
+            })
             .collect();
         DeadProcesses {
             candidates,
             is_candidate,
             owned,
             readers,
+            conjuncts,
             goal_locations,
+            winning_channels,
             cache: HashMap::new(),
         }
     }
@@ -310,6 +364,21 @@ impl DeadProcesses {
             return Box::new([]);
         }
         let mut future = Future::new(self, network, state);
+        // Most live candidates have a reader that may fire now: no need for the fixpoint then.
+        let mut alive = vec![false; self.candidates.len()];
+        for reader in &self.readers {
+            let edge = &network.templates[reader.process].edges[reader.edge];
+            if state.locations[reader.process] == edge.source
+                && !matches!(edge.sync, Synchronisation::Receive(_))
+                && reader.reads.iter().any(|&c| !alive[c])
+                && future.may_hold(reader.process, reader.edge)
+            {
+                reader.reads.iter().for_each(|&c| alive[c] = true);
+            }
+        }
+        if alive.iter().all(|&a| a) {
+            return Box::new([]);
+        }
         future.run();
         let mut dead: Vec<usize> = (0..self.candidates.len()).collect();
         for reader in &self.readers {
@@ -429,10 +498,11 @@ impl<'a> Future<'a> {
             .map(|(v, &value)| if dead.owned[v] { Values::Any } else { Values::Some(vec![value]) })
             .collect();
         let mut winning = vec![false; network.channels.len()];
-        for (channel, slot) in winning.iter_mut().enumerate() {
-            *slot = dead.goal_locations.iter().any(|&(process, goal)| {
-                must_receive_into(network, process, state.locations[process], channel, goal)
-            });
+        for (&(process, _), per_location) in dead.goal_locations.iter().zip(&dead.winning_channels)
+        {
+            if let Some(channels) = per_location.get(state.locations[process].index()) {
+                winning.iter_mut().zip(channels).for_each(|(slot, &w)| *slot |= w);
+            }
         }
         Future {
             dead,
@@ -463,7 +533,7 @@ impl<'a> Future<'a> {
                         Synchronisation::Receive(channel) => self.sent[channel.index()],
                         _ => true,
                     };
-                    if !ready || !self.may_hold(&edge.guard) {
+                    if !ready || !self.may_hold(process, index) {
                         continue;
                     }
                     self.fired[process][index] = true;
@@ -489,7 +559,12 @@ impl<'a> Future<'a> {
                     }
                     self.reached[process][edge.target.index()] = true;
                     for update in &edge.updates {
-                        let written = self.outcomes(&update.value);
+                        let mut read = Vec::new();
+                        update.value.variables(&mut read);
+                        read.sort();
+                        read.dedup();
+                        let written =
+                            outcomes(&update.value, &read, &self.values, &mut self.scratch);
                         let variable = network.variable(update.variable);
                         let slot = &mut self.values[update.variable.index()];
                         match (slot, written) {
@@ -513,60 +588,112 @@ impl<'a> Future<'a> {
         }
     }
 
-    /// Whether some conjunct of `guard` is false for every value the variables may take.
-    fn may_hold(&mut self, guard: &Expr) -> bool {
-        let mut conjuncts = Vec::new();
-        split_conjuncts(guard, &mut conjuncts);
-        conjuncts.into_iter().all(|conjunct| match self.outcomes(conjunct) {
-            Values::Any => true,
-            Values::Some(outcomes) => outcomes.iter().any(|&v| v != 0),
+    /// Whether no conjunct of the guard of `edge` of `process` is false for every value its
+    /// variables may take.
+    fn may_hold(&mut self, process: usize, edge: usize) -> bool {
+        let conjuncts = &self.dead.conjuncts[process][edge];
+        conjuncts.iter().all(|conjunct| {
+            may_be_true(&conjunct.expr, &conjunct.variables, &self.values, &mut self.scratch)
         })
     }
+}
 
-    /// The values `expr` may take; [`Values::Any`] when a variable it reads may hold any value,
-    /// when there are too many combinations, or when some combination fails to evaluate.
-    fn outcomes(&mut self, expr: &Expr) -> Values {
-        let mut read = Vec::new();
-        expr.variables(&mut read);
-        read.sort();
-        read.dedup();
-        let mut domains = Vec::new();
-        let mut combinations = 1usize;
-        for variable in &read {
-            match &self.values[variable.index()] {
-                Values::Any => return Values::Any,
-                Values::Some(values) => {
-                    combinations = combinations.saturating_mul(values.len());
-                    domains.push(values.clone());
-                }
+/// Whether `expr`, which reads `variables`, may be non-zero when they hold `values`: true as
+/// soon as one combination is, or when there are too many to try. `scratch` is a valuation to
+/// evaluate in.
+fn may_be_true(
+    expr: &Expr,
+    variables: &[VariableId],
+    values: &[Values],
+    scratch: &mut [i32],
+) -> bool {
+    const MAX_READ: usize = 8;
+    let mut domains: [&[i32]; MAX_READ] = [&[]; MAX_READ];
+    if variables.len() > MAX_READ {
+        return true;
+    }
+    let mut combinations = 1usize;
+    for (slot, variable) in variables.iter().enumerate() {
+        match &values[variable.index()] {
+            Values::Any => return true,
+            Values::Some(domain) => {
+                combinations = combinations.saturating_mul(domain.len());
+                domains[slot] = domain;
             }
         }
-        if combinations > MAX_VALUES * 4 {
-            return Values::Any;
+    }
+    if combinations > MAX_VALUES * 4 {
+        return true;
+    }
+    let mut choice = [0usize; MAX_READ];
+    loop {
+        for (slot, variable) in variables.iter().enumerate() {
+            scratch[variable.index()] = domains[slot][choice[slot]];
         }
-        let mut outcomes = Vec::new();
-        let mut choice = vec![0usize; read.len()];
+        // A combination that fails to evaluate may be true too.
+        if expr.eval(scratch) != Ok(0) {
+            return true;
+        }
+        let mut slot = 0;
         loop {
-            for (slot, (variable, domain)) in read.iter().zip(&domains).enumerate() {
-                self.scratch[variable.index()] = domain[choice[slot]];
+            if slot == variables.len() {
+                return false;
             }
-            match expr.eval(&self.scratch) {
-                Ok(value) if !outcomes.contains(&value) => outcomes.push(value),
-                Ok(_) => {}
-                Err(_) => return Values::Any,
+            choice[slot] += 1;
+            if choice[slot] < domains[slot].len() {
+                break;
             }
-            let mut slot = 0;
-            loop {
-                if slot == read.len() {
-                    return Values::Some(outcomes);
-                }
-                choice[slot] += 1;
-                if choice[slot] < domains[slot].len() {
-                    break;
-                }
-                choice[slot] = 0;
-                slot += 1;
+            choice[slot] = 0;
+            slot += 1;
+        }
+    }
+}
+
+/// The values `expr`, which reads `variables`, may take when they hold `values`;
+/// [`Values::Any`] when one of them may hold any value, when there are too many combinations,
+/// or when some combination fails to evaluate. `scratch` is a valuation to evaluate in.
+fn outcomes(
+    expr: &Expr,
+    variables: &[VariableId],
+    values: &[Values],
+    scratch: &mut [i32],
+) -> Values {
+    let mut domains = Vec::with_capacity(variables.len());
+    let mut combinations = 1usize;
+    for variable in variables {
+        match &values[variable.index()] {
+            Values::Any => return Values::Any,
+            Values::Some(domain) => {
+                combinations = combinations.saturating_mul(domain.len());
+                domains.push(domain.as_slice());
             }
+        }
+    }
+    if combinations > MAX_VALUES * 4 {
+        return Values::Any;
+    }
+    let mut outcomes = Vec::new();
+    let mut choice = vec![0usize; variables.len()];
+    loop {
+        for (slot, (variable, domain)) in variables.iter().zip(&domains).enumerate() {
+            scratch[variable.index()] = domain[choice[slot]];
+        }
+        match expr.eval(scratch) {
+            Ok(value) if !outcomes.contains(&value) => outcomes.push(value),
+            Ok(_) => {}
+            Err(_) => return Values::Any,
+        }
+        let mut slot = 0;
+        loop {
+            if slot == variables.len() {
+                return Values::Some(outcomes);
+            }
+            choice[slot] += 1;
+            if choice[slot] < domains[slot].len() {
+                break;
+            }
+            choice[slot] = 0;
+            slot += 1;
         }
     }
 }
