@@ -8,9 +8,8 @@ mod reduced;
 
 use expect_test::{Expect, expect};
 use proptest::prelude::*;
-use pursue_solver::reference::solve_by_regions;
 use pursue_solver::simulate::replay;
-use pursue_solver::{Condition, Query, Solution, SolveOptions, Verdict, solve};
+use pursue_solver::{Condition, Query, SolveOptions, Verdict, solve};
 use pursue_tga::{
     ClockConstraint, Edge, Expr, Location, LocationId, Network, Relation, Template, TemplateId,
     UpperBound,
@@ -156,34 +155,12 @@ fn random_game(seed: u64) -> (Network, Query) {
 }
 
 /// Solves the game of `seed` by regions, and by zones with and without taking dead processes
-/// out; all must agree, the reduced run's counterexample must replay on the network and its
-/// strategy must never lose there. `None` when the region solver gives up.
+/// out (see [`reduced::compare`]).
 fn compare(seed: u64) -> Result<Option<Compared>, String> {
     let (network, query) = random_game(seed);
-    let describe = || {
-        format!("seed {seed}\n{}\n{}", pursue_tga::dump::dump(&network), query.to_uppaal(&network))
-    };
-    let Ok(expected) = solve_by_regions(&network, &query, 200_000) else { return Ok(None) };
-    let solved = |without_dead_processes| {
-        let options = SolveOptions { without_dead_processes, ..SolveOptions::default() };
-        solve(&network, &query, options).map_err(|e| format!("{e}\n{}", describe()))
-    };
-    let reduced: Solution = solved(false)?;
-    let full = solved(true)?;
-    if (reduced.verdict, full.verdict) != (expected, expected) {
-        return Err(format!(
-            "regions {expected}, reduced {}, full {}\n{}",
-            reduced.verdict,
-            full.verdict,
-            describe()
-        ));
-    }
-    reduced::plays_on_the_network(&network, &query, &reduced, seed, &describe)?;
-    Ok(Some(Compared {
-        verdict: expected,
-        reduced_states: reduced.statistics.explored_states,
-        full_states: full.statistics.explored_states,
-    }))
+    let options =
+        |without_dead_processes| SolveOptions { without_dead_processes, ..SolveOptions::default() };
+    Ok(reduced::compare(&network, &query, seed, &options)?.map(|(compared, _)| compared))
 }
 
 proptest! {

@@ -6,9 +6,8 @@ mod random;
 mod reduced;
 
 use proptest::prelude::*;
-use pursue_solver::reference::solve_by_regions;
 use pursue_solver::simulate::{LoadedStrategy, simulate};
-use pursue_solver::{Condition, Query, Solution, SolveOptions, Verdict, solve};
+use pursue_solver::{Condition, Query, SolveOptions, Verdict, solve};
 use pursue_tga::{
     ClockConstraint, Edge, Expr, Location, LocationId, Network, Relation, Template, TemplateId,
     UpperBound, VariableId,
@@ -158,51 +157,27 @@ fn random_symmetric_game(seed: u64) -> (Network, Query) {
     (network, query)
 }
 
-/// Solves the game of `seed` by regions, by zones with and without symmetry reduction; all
-/// must agree, the reduced run's counterexample must replay and its strategy never lose. `None`
-/// when the region solver gives up.
+/// Solves the game of `seed` by regions, by zones with and without symmetry reduction (see
+/// [`reduced::compare`]); the reduced run must find every copy.
 fn compare(seed: u64) -> Result<Option<Compared>, String> {
     let (network, query) = random_symmetric_game(seed);
-    let describe = || {
-        format!("seed {seed}\n{}\n{}", pursue_tga::dump::dump(&network), query.to_uppaal(&network))
+    let options = |without| SolveOptions {
+        without_symmetry: without,
+        without_dead_processes: without,
+        ..SolveOptions::default()
     };
-    let Ok(expected) = solve_by_regions(&network, &query, 200_000) else { return Ok(None) };
-    let solved = |without_symmetry| {
-        solve(
-            &network,
-            &query,
-            SolveOptions {
-                without_symmetry,
-                without_dead_processes: without_symmetry,
-                ..SolveOptions::default()
-            },
-        )
-        .map_err(|e| format!("{e}\n{}", describe()))
+    let Some((compared, reduced)) = reduced::compare(&network, &query, seed, &options)? else {
+        return Ok(None);
     };
-    let reduced: Solution = solved(false)?;
-    let full = solved(true)?;
-    if (reduced.verdict, full.verdict) != (expected, expected) {
-        return Err(format!(
-            "regions {expected}, reduced {}, full {}\n{}",
-            reduced.verdict,
-            full.verdict,
-            describe()
-        ));
-    }
     let copies = network.templates.len() - 1;
     if reduced.statistics.interchangeable_processes != copies {
         return Err(format!(
-            "{} interchangeable processes, not {copies}\n{}",
+            "{} interchangeable processes, not {copies}\nseed {seed}\n{}",
             reduced.statistics.interchangeable_processes,
-            describe()
+            pursue_tga::dump::dump(&network)
         ));
     }
-    reduced::plays_on_the_network(&network, &query, &reduced, seed, &describe)?;
-    Ok(Some(Compared {
-        verdict: expected,
-        reduced_states: reduced.statistics.explored_states,
-        full_states: full.statistics.explored_states,
-    }))
+    Ok(Some(compared))
 }
 
 proptest! {

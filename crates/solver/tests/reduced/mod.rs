@@ -1,8 +1,9 @@
 //! What the tests of a reduction (symmetry, dead processes) share: the run with the reduction
 //! must be a run of the network itself.
 
+use pursue_solver::reference::solve_by_regions;
 use pursue_solver::simulate::{LoadedStrategy, replay, simulate};
-use pursue_solver::{Query, Solution, Verdict};
+use pursue_solver::{Query, Solution, SolveOptions, Verdict, solve};
 use pursue_tga::Network;
 
 /// What one seed showed.
@@ -10,6 +11,41 @@ pub struct Compared {
     pub verdict: Verdict,
     pub reduced_states: usize,
     pub full_states: usize,
+}
+
+/// Solves the game of `seed` by regions, and by zones with the reduction and without it
+/// (`options(true)`); all must agree, and the reduced run must play on the network
+/// ([`plays_on_the_network`]). `None` when the region solver gives up.
+pub fn compare(
+    network: &Network,
+    query: &Query,
+    seed: u64,
+    options: &dyn Fn(bool) -> SolveOptions<'static>,
+) -> Result<Option<(Compared, Solution)>, String> {
+    let describe = || {
+        format!("seed {seed}\n{}\n{}", pursue_tga::dump::dump(network), query.to_uppaal(network))
+    };
+    let Ok(expected) = solve_by_regions(network, query, 200_000) else { return Ok(None) };
+    let solved = |without| {
+        solve(network, query, options(without)).map_err(|e| format!("{e}\n{}", describe()))
+    };
+    let reduced = solved(false)?;
+    let full = solved(true)?;
+    if (reduced.verdict, full.verdict) != (expected, expected) {
+        return Err(format!(
+            "regions {expected}, reduced {}, full {}\n{}",
+            reduced.verdict,
+            full.verdict,
+            describe()
+        ));
+    }
+    plays_on_the_network(network, query, &reduced, seed, &describe)?;
+    let compared = Compared {
+        verdict: expected,
+        reduced_states: reduced.statistics.explored_states,
+        full_states: full.statistics.explored_states,
+    };
+    Ok(Some((compared, reduced)))
 }
 
 /// The reduced run's counterexample, which an unfeasible game must have, replays on the
