@@ -29,7 +29,7 @@
 use std::collections::HashMap;
 
 use pursue_tga::{
-    ClockId, EdgeId, Expr, LocationId, Network, Synchronisation, Template, VariableId,
+    ClockId, EdgeId, Expr, LocationId, Network, Synchronisation, Template, TemplateId, VariableId,
 };
 
 use crate::Query;
@@ -62,9 +62,8 @@ pub(crate) struct DeadProcesses {
     /// Per variable: whether a candidate owns it.
     owned: Vec<bool>,
     readers: Vec<Reader>,
-    /// Per process that is not a candidate, per edge: the conjuncts of its integer guard, each
-    /// with the variables it reads.
-    conjuncts: Vec<Vec<Vec<Conjunct>>>,
+    /// Per process that is not a candidate, per edge: what its guard and its updates read.
+    reads: Vec<Vec<EdgeReads>>,
     /// `(P, L)`: the goal holds when process `P` is in `L`.
     goal_locations: Vec<(usize, LocationId)>,
     /// Per goal location, per location of its process: per channel, whether every broadcast on
@@ -74,19 +73,36 @@ pub(crate) struct DeadProcesses {
     cache: HashMap<LivePart, Box<[usize]>>,
 }
 
-/// A conjunct of a guard and the variables it reads, sorted.
-struct Conjunct {
+/// An expression and the variables it reads, sorted.
+struct Reading {
     expr: Expr,
     variables: Vec<VariableId>,
 }
 
-impl Conjunct {
-    fn new(expr: &Expr) -> Conjunct {
+impl Reading {
+    fn new(expr: &Expr) -> Reading {
         let mut variables = Vec::new();
         expr.variables(&mut variables);
         variables.sort();
         variables.dedup();
-        Conjunct { expr: expr.clone(), variables }
+        Reading { expr: expr.clone(), variables }
+    }
+}
+
+/// The conjuncts of an edge's integer guard, and its updates.
+struct EdgeReads {
+    conjuncts: Vec<Reading>,
+    updates: Vec<(VariableId, Reading)>,
+}
+
+impl EdgeReads {
+    fn new(edge: &pursue_tga::Edge) -> EdgeReads {
+        let mut conjuncts = Vec::new();
+        split_conjuncts(&edge.guard, &mut conjuncts);
+        EdgeReads {
+            conjuncts: conjuncts.into_iter().map(Reading::new).collect(),
+            updates: edge.updates.iter().map(|u| (u.variable, Reading::new(&u.value))).collect(),
+        }
     }
 }
 
@@ -107,7 +123,7 @@ impl DeadProcesses {
             is_candidate: Vec::new(),
             owned: Vec::new(),
             readers: Vec::new(),
-            conjuncts: Vec::new(),
+            reads: Vec::new(),
             goal_locations: Vec::new(),
             winning_channels: Vec::new(),
             cache: HashMap::new(),
@@ -241,20 +257,13 @@ impl DeadProcesses {
                     .collect()
             })
             .collect();
-        let conjuncts = network
+        let reads = network
             .templates
             .iter()
             .enumerate()
-            .map(|(process, template)| {
-                let of = |edge: &pursue_tga::Edge| {
-                    let mut parts = Vec::new();
-                    split_conjuncts(&edge.guard, &mut parts);
-                    parts.into_iter().map(Conjunct::new).collect()
-                };
-                match is_candidate[process] {
-                    true => Vec::new(),
-                    false => template.edges.iter().map(of).collect(),
-                }
+            .map(|(process, template)| match is_candidate[process] {
+                true => Vec::new(),
+                false => template.edges.iter().map(EdgeReads::new).collect(),
             })
             .collect();
         DeadProcesses {
@@ -262,7 +271,7 @@ impl DeadProcesses {
             is_candidate,
             owned,
             readers,
-            conjuncts,
+            reads,
             goal_locations,
             winning_channels,
             cache: HashMap::new(),
@@ -294,7 +303,7 @@ impl DeadProcesses {
         &self,
         network: &Network,
         state: &DiscreteState,
-    ) -> (Vec<(usize, Vec<LocationId>)>, Vec<VariableId>) {
+    ) -> (Vec<(TemplateId, Vec<LocationId>)>, Vec<VariableId>) {
         let mut classes = Vec::new();
         let mut variables = Vec::new();
         if self.candidates.is_empty() {
@@ -311,7 +320,7 @@ impl DeadProcesses {
                 .map(LocationId)
                 .filter(|l| Some(candidate.class[l.index()]) == first)
                 .collect();
-            classes.push((candidate.process, class));
+            classes.push((TemplateId(candidate.process as u32), class));
             variables.extend(candidate.variables.iter().copied());
         }
         variables.sort();
@@ -319,7 +328,7 @@ impl DeadProcesses {
     }
 
     /// The edge of dead `process` from `location` that does what `edge` does from the first
-    /// location of their class: same guard, resets and controllability, into the same class.
+    /// location of their class: same clock guard and resets, into the same class.
     pub(crate) fn corresponding_edge(
         &self,
         network: &Network,
@@ -558,15 +567,10 @@ impl<'a> Future<'a> {
                         continue;
                     }
                     self.reached[process][edge.target.index()] = true;
-                    for update in &edge.updates {
-                        let mut read = Vec::new();
-                        update.value.variables(&mut read);
-                        read.sort();
-                        read.dedup();
-                        let written =
-                            outcomes(&update.value, &read, &self.values, &mut self.scratch);
-                        let variable = network.variable(update.variable);
-                        let slot = &mut self.values[update.variable.index()];
+                    for (written_variable, value) in &self.dead.reads[process][index].updates {
+                        let written = outcomes(value, &self.values, &mut self.scratch);
+                        let variable = network.variable(*written_variable);
+                        let slot = &mut self.values[written_variable.index()];
                         match (slot, written) {
                             (Values::Any, _) => {}
                             (slot, Values::Any) => *slot = Values::Any,
@@ -578,7 +582,7 @@ impl<'a> Future<'a> {
                                     }
                                 }
                                 if known.len() > MAX_VALUES {
-                                    self.values[update.variable.index()] = Values::Any;
+                                    self.values[written_variable.index()] = Values::Any;
                                 }
                             }
                         }
@@ -591,31 +595,35 @@ impl<'a> Future<'a> {
     /// Whether no conjunct of the guard of `edge` of `process` is false for every value its
     /// variables may take.
     fn may_hold(&mut self, process: usize, edge: usize) -> bool {
-        let conjuncts = &self.dead.conjuncts[process][edge];
+        let conjuncts = &self.dead.reads[process][edge].conjuncts;
         conjuncts.iter().all(|conjunct| {
-            may_be_true(&conjunct.expr, &conjunct.variables, &self.values, &mut self.scratch)
+            // A combination that fails to evaluate may be true too.
+            let stopped = each_value(conjunct, &self.values, &mut self.scratch, |v| v != Ok(0));
+            stopped != Some(false)
         })
     }
 }
 
-/// Whether `expr`, which reads `variables`, may be non-zero when they hold `values`: true as
-/// soon as one combination is, or when there are too many to try. `scratch` is a valuation to
+/// Evaluates `reading` for every combination of the values its variables may take (in
+/// `values`), until `visit` returns true. `None` when one of them may take any value or there
+/// are too many combinations; otherwise whether `visit` stopped it. `scratch` is a valuation to
 /// evaluate in.
-fn may_be_true(
-    expr: &Expr,
-    variables: &[VariableId],
+fn each_value(
+    reading: &Reading,
     values: &[Values],
     scratch: &mut [i32],
-) -> bool {
+    mut visit: impl FnMut(Result<i32, pursue_tga::EvalError>) -> bool,
+) -> Option<bool> {
     const MAX_READ: usize = 8;
+    let variables = &reading.variables;
     let mut domains: [&[i32]; MAX_READ] = [&[]; MAX_READ];
     if variables.len() > MAX_READ {
-        return true;
+        return None;
     }
     let mut combinations = 1usize;
     for (slot, variable) in variables.iter().enumerate() {
         match &values[variable.index()] {
-            Values::Any => return true,
+            Values::Any => return None,
             Values::Some(domain) => {
                 combinations = combinations.saturating_mul(domain.len());
                 domains[slot] = domain;
@@ -623,21 +631,20 @@ fn may_be_true(
         }
     }
     if combinations > MAX_VALUES * 4 {
-        return true;
+        return None;
     }
     let mut choice = [0usize; MAX_READ];
     loop {
         for (slot, variable) in variables.iter().enumerate() {
             scratch[variable.index()] = domains[slot][choice[slot]];
         }
-        // A combination that fails to evaluate may be true too.
-        if expr.eval(scratch) != Ok(0) {
-            return true;
+        if visit(reading.expr.eval(scratch)) {
+            return Some(true);
         }
         let mut slot = 0;
         loop {
             if slot == variables.len() {
-                return false;
+                return Some(false);
             }
             choice[slot] += 1;
             if choice[slot] < domains[slot].len() {
@@ -649,52 +656,22 @@ fn may_be_true(
     }
 }
 
-/// The values `expr`, which reads `variables`, may take when they hold `values`;
-/// [`Values::Any`] when one of them may hold any value, when there are too many combinations,
-/// or when some combination fails to evaluate. `scratch` is a valuation to evaluate in.
-fn outcomes(
-    expr: &Expr,
-    variables: &[VariableId],
-    values: &[Values],
-    scratch: &mut [i32],
-) -> Values {
-    let mut domains = Vec::with_capacity(variables.len());
-    let mut combinations = 1usize;
-    for variable in variables {
-        match &values[variable.index()] {
-            Values::Any => return Values::Any,
-            Values::Some(domain) => {
-                combinations = combinations.saturating_mul(domain.len());
-                domains.push(domain.as_slice());
-            }
-        }
-    }
-    if combinations > MAX_VALUES * 4 {
-        return Values::Any;
-    }
+/// The values `reading` may take; [`Values::Any`] where [`each_value`] cannot tell, or when
+/// some combination fails to evaluate.
+fn outcomes(reading: &Reading, values: &[Values], scratch: &mut [i32]) -> Values {
     let mut outcomes = Vec::new();
-    let mut choice = vec![0usize; variables.len()];
-    loop {
-        for (slot, (variable, domain)) in variables.iter().zip(&domains).enumerate() {
-            scratch[variable.index()] = domain[choice[slot]];
-        }
-        match expr.eval(scratch) {
-            Ok(value) if !outcomes.contains(&value) => outcomes.push(value),
-            Ok(_) => {}
-            Err(_) => return Values::Any,
-        }
-        let mut slot = 0;
-        loop {
-            if slot == variables.len() {
-                return Values::Some(outcomes);
+    let stopped = each_value(reading, values, scratch, |value| match value {
+        Ok(value) => {
+            if !outcomes.contains(&value) {
+                outcomes.push(value);
             }
-            choice[slot] += 1;
-            if choice[slot] < domains[slot].len() {
-                break;
-            }
-            choice[slot] = 0;
-            slot += 1;
+            false
         }
+        Err(_) => true,
+    });
+    match stopped {
+        Some(false) => Values::Some(outcomes),
+        _ => Values::Any,
     }
 }
 

@@ -70,13 +70,10 @@ impl StrategyState {
     pub fn matches(&self, state: &DiscreteState) -> bool {
         let location_fits = |(process, (own, other)): (usize, (&LocationId, &LocationId))| {
             own == other
-                || self
-                    .equivalent_locations
-                    .iter()
-                    .any(|(p, class)| p.index() == process && class.contains(other))
+                || class_of(&self.equivalent_locations, process).is_some_and(|c| c.contains(other))
         };
         let value_fits = |(variable, (own, other)): (usize, (&i32, &i32))| {
-            own == other || self.any_value.binary_search(&VariableId(variable as u32)).is_ok()
+            own == other || !value_matters(&self.any_value, variable)
         };
         self.state.locations.len() == state.locations.len()
             && self.state.values.len() == state.values.len()
@@ -89,6 +86,20 @@ impl StrategyState {
                 .all(location_fits)
             && self.state.values.iter().zip(state.values.iter()).enumerate().all(value_fits)
     }
+}
+
+/// The locations of the class of `process`, when it is dead.
+fn class_of(
+    equivalent_locations: &[(TemplateId, Vec<LocationId>)],
+    process: usize,
+) -> Option<&[LocationId]> {
+    let class = equivalent_locations.iter().find(|(p, _)| p.index() == process);
+    class.map(|(_, class)| class.as_slice())
+}
+
+/// Whether the value of `variable` matters (it is not in the sorted `any_value`).
+fn value_matters(any_value: &[VariableId], variable: usize) -> bool {
+    any_value.binary_search(&VariableId(variable as u32)).is_err()
 }
 
 #[derive(Clone, Debug)]
@@ -304,9 +315,8 @@ pub(crate) fn extract(
             .map(|(action, zone)| Rule { zone, action: network_action(game, action, None) })
             .collect();
         let state = game.product.discrete_states[slot].clone();
-        let (classes, any_value) = game.product.dead.describe(game.product.network, &state);
-        let equivalent_locations =
-            classes.into_iter().map(|(p, class)| (TemplateId(p as u32), class)).collect();
+        let (equivalent_locations, any_value) =
+            game.product.dead.describe(game.product.network, &state);
         states.push(StrategyState { state, equivalent_locations, any_value, rules });
     }
     Ok(Strategy { kind, states })
@@ -458,17 +468,13 @@ impl Strategy {
                     .enumerate()
                     .map(|(process, location)| {
                         let template = &network.templates[process];
-                        let equivalent = state
-                            .equivalent_locations
-                            .iter()
-                            .find(|(p, _)| p.index() == process)
-                            .map(|(_, class)| {
-                                class.iter().map(|&l| template.location(l).name.clone()).collect()
-                            });
+                        let class = class_of(&state.equivalent_locations, process);
+                        let name = |&l: &LocationId| template.location(l).name.clone();
                         JsonLocation {
                             process: template.name.clone(),
                             location: template.location(*location).name.clone(),
-                            equivalent: equivalent.unwrap_or_default(),
+                            equivalent: class
+                                .map_or_else(Vec::new, |c| c.iter().map(name).collect()),
                         }
                     })
                     .collect(),
@@ -479,11 +485,7 @@ impl Strategy {
                     .enumerate()
                     .map(|(index, (variable, value))| JsonVariable {
                         name: variable.name.clone(),
-                        value: state
-                            .any_value
-                            .binary_search(&VariableId(index as u32))
-                            .is_err()
-                            .then_some(*value),
+                        value: value_matters(&state.any_value, index).then_some(*value),
                     })
                     .collect(),
                 rules: state
@@ -620,9 +622,8 @@ pub(crate) fn state_text(
     let mut out = String::from("(");
     for (process, location) in state.locations.iter().enumerate() {
         let template = &network.templates[process];
-        let class = equivalent_locations.iter().find(|(p, _)| p.index() == process);
-        match class {
-            Some((_, class)) if class.len() > 1 => {
+        match class_of(equivalent_locations, process) {
+            Some(class) if class.len() > 1 => {
                 let names: Vec<&str> =
                     class.iter().map(|&l| template.location(l).name.as_str()).collect();
                 let _ = write!(out, " {}.({})", template.name, names.join("|"));
@@ -635,10 +636,10 @@ pub(crate) fn state_text(
     out.push_str(" )");
     for (index, (variable, value)) in network.variables.iter().zip(state.values.iter()).enumerate()
     {
-        if any_value.binary_search(&VariableId(index as u32)).is_ok() {
-            let _ = write!(out, " {}=*", variable.name);
-        } else {
+        if value_matters(any_value, index) {
             let _ = write!(out, " {}={value}", variable.name);
+        } else {
+            let _ = write!(out, " {}=*", variable.name);
         }
     }
     out
