@@ -595,13 +595,10 @@ impl Game<'_> {
     }
 
     /// Replaces a state's decided set by `decided`, which includes it: winning (and losing)
-    /// sets only grow, since the targets' sets do. `undecided` is the rest of the zone, when
-    /// the caller knows it.
-    fn grow(&mut self, id: StateId, mut decided: Federation, undecided: Option<Federation>) {
+    /// sets only grow, since the targets' sets do. `undecided` is the rest of the zone.
+    fn grow(&mut self, id: StateId, mut decided: Federation, undecided: Federation) {
         decided.reduce();
         let state = &mut self.states[id];
-        let undecided = undecided
-            .unwrap_or_else(|| Federation::zone_minus(&state.zone, &Subtrahend::new(&decided)));
         let before = federation_bytes(&state.decided) + federation_bytes(&state.undecided);
         let after = federation_bytes(&decided) + federation_bytes(&undecided);
         state.decided = decided;
@@ -672,7 +669,11 @@ impl Game<'_> {
             return None;
         }
         new_part.reduce();
-        self.grow(id, winning, None);
+        // `zone \ W` keeps the disjoint DBMs `zone_minus` gave it, and its rest is found for
+        // less than by subtracting the whole of W from the zone again.
+        let mut undecided = state.undecided.clone();
+        undecided.subtract_from_disjoint(&Subtrahend::new(&new_part));
+        self.grow(id, winning, undecided);
         let grown = new_part.clone();
         strategy::record_reachability(&mut self.rules, id, new_part, takes);
         Some(grown)
@@ -732,7 +733,7 @@ impl Game<'_> {
         let rank = self.evaluations;
         self.states[id].layers.push((rank, new_part.clone()));
         // The zone minus `losing` is where the controller wins.
-        self.grow(id, losing, Some(controller_wins));
+        self.grow(id, losing, controller_wins);
         Some(new_part)
     }
 

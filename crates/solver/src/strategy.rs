@@ -132,7 +132,7 @@ pub(crate) fn record_reachability(
 ) {
     let mut rest = new_part;
     for (movement, into_winning) in takes {
-        let part = unmerged_intersection(&rest, &into_winning);
+        let part = rest.intersection_unmerged(&into_winning);
         if !part.is_empty() {
             rest.subtract(&part);
             rules.push(RawRule { state, zone: part, action: RawAction::Take(movement) });
@@ -141,18 +141,6 @@ pub(crate) fn record_reachability(
     if !rest.is_empty() {
         rules.push(RawRule { state, zone: rest, action: RawAction::Wait });
     }
-}
-
-/// `a ∩ b` DBM by DBM, without [`Federation::intersect`]'s merging: rules are merged once, when
-/// the strategy is extracted.
-fn unmerged_intersection(a: &Federation, b: &Federation) -> Federation {
-    let mut out = Federation::empty(a.dim());
-    for zone in b.iter() {
-        let mut piece = a.clone();
-        piece.intersect_dbm(zone);
-        out.union(&piece);
-    }
-    out
 }
 
 /// The safety rules of one state, read off the final losing sets.

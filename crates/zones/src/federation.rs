@@ -149,6 +149,24 @@ impl Federation {
         }
     }
 
+    /// `self ∩ other` DBM by DBM, with inclusion pruning but without [`Federation::intersect`]'s
+    /// merging, for callers that merge later.
+    pub fn intersection_unmerged(&self, other: &Federation) -> Federation {
+        self.check_same_dim(other);
+        let mut out = Federation::empty(self.dim);
+        for theirs in &other.dbms {
+            for mine in &self.dbms {
+                if mine.may_intersect(theirs) {
+                    let mut piece = mine.clone();
+                    if piece.intersect(theirs) {
+                        add_pruned(&mut out.dbms, piece);
+                    }
+                }
+            }
+        }
+        out
+    }
+
     /// Whether the two sets share a valuation.
     pub fn intersects(&self, other: &Federation) -> bool {
         self.check_same_dim(other);
@@ -207,6 +225,13 @@ impl Federation {
         let mut difference = Federation::from(zone.clone());
         difference.subtract_each(other, Vec::push);
         difference
+    }
+
+    /// `self \ other` where the DBMs of `self` are pairwise disjoint, as [`Federation::zone_minus`]
+    /// gives them: the pieces of one DBM are disjoint and lie in it, so they stay disjoint and
+    /// need no inclusion tests.
+    pub fn subtract_from_disjoint(&mut self, other: &Subtrahend<'_>) {
+        self.subtract_each(other, Vec::push);
     }
 
     fn subtract_each(&mut self, other: &Subtrahend<'_>, add: fn(&mut Vec<Dbm>, Dbm)) {

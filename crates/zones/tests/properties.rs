@@ -113,6 +113,15 @@ fn closed(dbm: &Dbm) -> Dbm {
     )
 }
 
+fn assert_disjoint(federation: &Federation) -> Result<(), TestCaseError> {
+    for (i, first) in federation.iter().enumerate() {
+        for second in federation.iter().skip(i + 1) {
+            prop_assert!(!first.intersects(second), "{:?} meets {:?}", first, second);
+        }
+    }
+    Ok(())
+}
+
 fn hash_of(dbm: &Dbm) -> u64 {
     let mut hasher = DefaultHasher::new();
     dbm.hash(&mut hasher);
@@ -196,6 +205,8 @@ proptest! {
         difference.subtract(&fb);
         check_against(&difference, a.dim, seed, |p| a.contains(&p.values, p.scale) && !b.contains(&p.values, p.scale))?;
         check_against(&fa.complement(), a.dim, seed, |p| !a.contains(&p.values, p.scale))?;
+        let pieces = fa.intersection_unmerged(&fb);
+        check_against(&pieces, a.dim, seed, |p| a.contains(&p.values, p.scale) && b.contains(&p.values, p.scale))?;
         prop_assert_eq!(fa.intersects(&fb), !intersection.is_empty());
         let mut reduced = union.clone();
         reduced.reduce();
@@ -250,14 +261,14 @@ proptest! {
         let (fa, fb) = (a.to_federation(), b.to_federation());
         let zone = fa.convex_hull();
         let difference = Federation::zone_minus(&zone, &Subtrahend::new(&fb));
-        check_against(&difference, a.dim, seed, |p| {
-            zone.contains_scaled(&p.values, p.scale) && !b.contains(&p.values, p.scale)
-        })?;
-        for (i, first) in difference.iter().enumerate() {
-            for second in difference.iter().skip(i + 1) {
-                prop_assert!(!first.intersects(second), "{:?} meets {:?}", first, second);
-            }
-        }
+        let outside_b = |p: &Point| zone.contains_scaled(&p.values, p.scale) && !b.contains(&p.values, p.scale);
+        check_against(&difference, a.dim, seed, outside_b)?;
+        assert_disjoint(&difference)?;
+        // Taking more away from disjoint pieces keeps them disjoint.
+        let mut smaller = difference.clone();
+        smaller.subtract_from_disjoint(&Subtrahend::new(&fa));
+        check_against(&smaller, a.dim, seed, |p| outside_b(p) && !a.contains(&p.values, p.scale))?;
+        assert_disjoint(&smaller)?;
     }
 
     #[test]
