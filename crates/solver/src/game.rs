@@ -664,7 +664,7 @@ impl Game<'_> {
         // one subtraction and a merge give for less than a pairwise intersection with `zone \ W`.
         debug_assert!(state.decided.is_subset_of(&winning));
         let mut new_part = winning.clone();
-        new_part.subtract_prepared(&decided);
+        new_part.subtract_unpruned(&decided);
         if new_part.is_empty() {
             return None;
         }
@@ -672,7 +672,7 @@ impl Game<'_> {
         // `zone \ W` keeps the disjoint DBMs `zone_minus` gave it, and its rest is found for
         // less than by subtracting the whole of W from the zone again.
         let mut undecided = state.undecided.clone();
-        undecided.subtract_from_disjoint(&Subtrahend::new(&new_part));
+        undecided.subtract_unpruned(&Subtrahend::new(&new_part));
         self.grow(id, winning, undecided);
         let grown = new_part.clone();
         strategy::record_reachability(&mut self.rules, id, new_part, takes);
@@ -723,7 +723,7 @@ impl Game<'_> {
         debug_assert!(!controller_wins.intersects(&state.decided));
         let wins = Subtrahend::new(&controller_wins);
         let mut new_part = state.undecided.clone();
-        new_part.subtract_prepared(&wins);
+        new_part.subtract_unpruned(&wins);
         if new_part.is_empty() {
             return None;
         }

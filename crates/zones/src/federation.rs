@@ -227,10 +227,11 @@ impl Federation {
         difference
     }
 
-    /// `self \ other` where the DBMs of `self` are pairwise disjoint, as [`Federation::zone_minus`]
-    /// gives them: the pieces of one DBM are disjoint and lie in it, so they stay disjoint and
-    /// need no inclusion tests.
-    pub fn subtract_from_disjoint(&mut self, other: &Subtrahend<'_>) {
+    /// `self \ other` without inclusion tests among the pieces, for a federation whose DBMs
+    /// are pairwise disjoint, as [`Federation::zone_minus`] gives them (the pieces of one DBM are
+    /// disjoint and lie in it, so they stay so), or one that is [reduced](Federation::reduce)
+    /// next (which merges a DBM into one that includes it).
+    pub fn subtract_unpruned(&mut self, other: &Subtrahend<'_>) {
         self.subtract_each(other, Vec::push);
     }
 

@@ -266,7 +266,7 @@ proptest! {
         assert_disjoint(&difference)?;
         // Taking more away from disjoint pieces keeps them disjoint.
         let mut smaller = difference.clone();
-        smaller.subtract_from_disjoint(&Subtrahend::new(&fa));
+        smaller.subtract_unpruned(&Subtrahend::new(&fa));
         check_against(&smaller, a.dim, seed, |p| outside_b(p) && !a.contains(&p.values, p.scale))?;
         assert_disjoint(&smaller)?;
     }
