@@ -460,7 +460,7 @@ impl Strategy {
                         let name = |&l: &LocationId| template.location(l).name.clone();
                         JsonLocation {
                             process: template.name.clone(),
-                            location: template.location(*location).name.clone(),
+                            location: name(location),
                             equivalent: class
                                 .map_or_else(Vec::new, |c| c.iter().map(name).collect()),
                         }
