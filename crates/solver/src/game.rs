@@ -553,12 +553,15 @@ impl Game<'_> {
         Ok(())
     }
 
-    /// Whether `target`'s decided set growing by `new_part` can change `source`'s. A point of
-    /// `source` changes sides only if its delay path meets a point whose move into `target`
-    /// now lands in `new_part`: that point's controllable move now wins (or loses), or its
-    /// uncontrollable one no longer spoils (or now does). So when no undecided point can delay
-    /// into `Pre_e(new_part)` for an edge `e` into `target`, the evaluation can wait; a later
-    /// one reads every successor afresh.
+    /// Whether `target`'s decided set growing by `new_part` can change `source`'s: only if
+    /// `Pre_e(new_part)` holds an undecided point of `source`, for an edge `e` into `target`.
+    /// Where `Pre_e(new_part)` lies in `source`'s decided set `D`, `Good` and `Bad` stay as they
+    /// are. In a reachability game, `Good` gains only points of `D` (the moves into `new_part`,
+    /// and the forced ones among them), and `Bad` loses only points of `D`, which it never holds
+    /// (a predecessor preserves differences, so `Pre_u(T \ W[T])` loses exactly `Pre_u(new_part)`).
+    /// In a safety game, `Bad` gains points of `D ⊆ Bad`, and `Good` loses points of `Bad`, which
+    /// a safe delay can never end in. So the evaluation can wait; a later one reads every
+    /// successor afresh.
     fn affects(&self, source: StateId, target: StateId, new_part: &Federation) -> bool {
         let state = &self.states[source];
         if state.undecided.is_empty() {
@@ -566,9 +569,9 @@ impl Game<'_> {
         }
         let transitions = &self.transitions[&state.discrete];
         state.successors.iter().flatten().filter(|&&(_, t)| t == target).any(|&(index, _)| {
-            let mut reaching = self.product.predecessor(&state.zone, &transitions[index], new_part);
-            reaching.down();
-            reaching.intersects(&state.undecided)
+            self.product
+                .predecessor(&state.zone, &transitions[index], new_part)
+                .intersects(&state.undecided)
         })
     }
 
