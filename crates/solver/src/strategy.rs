@@ -262,24 +262,37 @@ pub(crate) fn extract(
     };
     // Per discrete state: the merged rules. A rule keeps the points that no earlier rule of
     // another action covers; points an earlier rule of its own action covers may be added
-    // again, which keeps the pieces large and the actions' zones disjoint.
-    let mut merged: Vec<Vec<(RawAction, Federation)>> =
-        vec![Vec::new(); game.product.discrete_states.len()];
+    // again, which keeps the pieces large and the actions' zones disjoint. The rules of one
+    // symbolic state are disjoint already (each evaluation splits a new part, which lies
+    // outside what the state had decided), so a discrete state whose rules all come from one
+    // symbolic state needs neither the subtraction nor the inclusion tests.
+    let slots = game.product.discrete_states.len();
+    let mut merged: Vec<Vec<(RawAction, Federation)>> = vec![Vec::new(); slots];
+    let mut first_source: Vec<Option<StateId>> = vec![None; slots];
+    let mut several_sources = vec![false; slots];
     for (number, rule) in raw_rules.iter().enumerate() {
         if number % 256 == 255 {
             budget.check(game.memory_bytes)?;
         }
-        let rules = &mut merged[game.states[rule.state].discrete.0 as usize];
+        let slot = game.states[rule.state].discrete.0 as usize;
+        if *first_source[slot].get_or_insert(rule.state) != rule.state {
+            several_sources[slot] = true;
+        }
+        let disjoint = !several_sources[slot];
+        let rules = &mut merged[slot];
         let mut zone = rule.zone.clone();
-        for (action, covered) in rules.iter() {
-            if *action != rule.action {
-                zone.subtract(covered);
+        if !disjoint {
+            for (action, covered) in rules.iter() {
+                if *action != rule.action {
+                    zone.subtract(covered);
+                }
             }
         }
         if zone.is_empty() {
             continue;
         }
         match rules.iter_mut().find(|(action, _)| *action == rule.action) {
+            Some((_, existing)) if disjoint => existing.union_disjoint(zone),
             Some((_, existing)) => existing.union(&zone),
             None => rules.push((rule.action, zone)),
         }

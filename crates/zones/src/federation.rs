@@ -85,6 +85,14 @@ impl Federation {
         }
     }
 
+    /// `self ∪ other` for an `other` that shares no valuation with `self`: no DBM of one can
+    /// include a DBM of the other, so none is tested.
+    pub fn union_disjoint(&mut self, other: Federation) {
+        self.check_same_dim(&other);
+        debug_assert!(!self.intersects(&other), "the federations meet");
+        self.dbms.extend(other.dbms);
+    }
+
     /// `self ∪ other`, with inclusion pruning.
     pub fn union(&mut self, other: &Federation) {
         self.check_same_dim(other);

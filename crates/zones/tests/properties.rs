@@ -204,6 +204,10 @@ proptest! {
         let mut difference = fa.clone();
         difference.subtract(&fb);
         check_against(&difference, a.dim, seed, |p| a.contains(&p.values, p.scale) && !b.contains(&p.values, p.scale))?;
+        let mut disjoint_union = fb.clone();
+        disjoint_union.union_disjoint(difference.clone());
+        prop_assert_eq!(disjoint_union.len(), fb.len() + difference.len());
+        check_against(&disjoint_union, a.dim, seed, |p| a.contains(&p.values, p.scale) || b.contains(&p.values, p.scale))?;
         check_against(&fa.complement(), a.dim, seed, |p| !a.contains(&p.values, p.scale))?;
         let pieces = fa.intersection_unmerged(&fb);
         check_against(&pieces, a.dim, seed, |p| a.contains(&p.values, p.scale) && b.contains(&p.values, p.scale))?;
