@@ -22,7 +22,7 @@ use std::collections::{HashMap, HashSet, VecDeque};
 use std::fmt::Write;
 
 use pursue_tga::{Edge, LocationId, Network, Synchronisation, TemplateId, VariableId};
-use pursue_zones::{Dbm, Federation};
+use pursue_zones::{Dbm, Federation, Subtrahend};
 use serde::Serialize;
 
 use crate::UnknownReason;
@@ -134,7 +134,8 @@ pub(crate) fn record_reachability(
     for (movement, into_winning) in takes {
         let part = rest.intersection_unmerged(&into_winning);
         if !part.is_empty() {
-            rest.subtract(&part);
+            // No inclusion tests: the extraction's merge reduces the rules.
+            rest.subtract_unpruned(&Subtrahend::new(&part));
             rules.push(RawRule { state, zone: part, action: RawAction::Take(movement) });
         }
     }
