@@ -305,8 +305,9 @@ impl<'n> Product<'n> {
         if !source.constrain_all(transition.guard.iter().copied()) {
             return Federation::empty(self.dim);
         }
-        // DBM by DBM, pruned once at the end: each step preserves inclusion, so pruning after
-        // every step would only repeat the work.
+        // DBM by DBM, and not pruned: every caller unites the result into a set that prunes
+        // what it adds, or only intersects or subtracts it, where a DBM that another includes
+        // changes nothing.
         let mut result = Federation::empty(self.dim);
         let permutation = transition.permutation.map(|index| self.permutation(index));
         let in_target =
@@ -329,7 +330,7 @@ impl<'n> Product<'n> {
                 piece.free(clock);
             }
             if piece.intersect(&source) {
-                result.add(piece);
+                result.add_unpruned(piece);
             }
         }
         result

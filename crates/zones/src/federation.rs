@@ -93,6 +93,14 @@ impl Federation {
         self.dbms.extend(other.dbms);
     }
 
+    /// Adds one zone without the inclusion tests of [`Federation::add`]: the set is the same,
+    /// but one DBM may lie in another.
+    pub fn add_unpruned(&mut self, dbm: Dbm) {
+        if !dbm.is_empty() {
+            self.dbms.push(dbm);
+        }
+    }
+
     /// `self ∪ other`, with inclusion pruning.
     pub fn union(&mut self, other: &Federation) {
         self.check_same_dim(other);
