@@ -204,6 +204,12 @@ proptest! {
         let mut difference = fa.clone();
         difference.subtract(&fb);
         check_against(&difference, a.dim, seed, |p| a.contains(&p.values, p.scale) && !b.contains(&p.values, p.scale))?;
+        let mut unpruned = fa.clone();
+        for dbm in fb.iter() {
+            unpruned.add_unpruned(dbm.clone());
+        }
+        prop_assert_eq!(unpruned.len(), fa.len() + fb.len());
+        check_against(&unpruned, a.dim, seed, |p| a.contains(&p.values, p.scale) || b.contains(&p.values, p.scale))?;
         let mut disjoint_union = fb.clone();
         disjoint_union.union_disjoint(difference.clone());
         prop_assert_eq!(disjoint_union.len(), fb.len() + difference.len());
