@@ -740,6 +740,11 @@ impl Game<'_> {
         Some(new_part)
     }
 
+    /// Whether `discrete` has a single symbolic state (see [`Game::state`] for when it has two).
+    pub(crate) fn has_one_state(&self, discrete: DiscreteId) -> bool {
+        self.by_discrete.get(&discrete).is_some_and(|states| states.len() == 1)
+    }
+
     pub(crate) fn transitions_of(&self, discrete: DiscreteId) -> &[Transition] {
         self.transitions.get(&discrete).map_or(&[], Vec::as_slice)
     }

@@ -265,22 +265,17 @@ pub(crate) fn extract(
     // another action covers; points an earlier rule of its own action covers may be added
     // again, which keeps the pieces large and the actions' zones disjoint. The rules of one
     // symbolic state are disjoint already (each evaluation splits a new part, which lies
-    // outside what the state had decided), so a discrete state whose rules all come from one
-    // symbolic state needs neither the subtraction nor the inclusion tests.
-    let slots = game.product.discrete_states.len();
-    let mut merged: Vec<Vec<(RawAction, Federation)>> = vec![Vec::new(); slots];
-    let mut first_source: Vec<Option<StateId>> = vec![None; slots];
-    let mut several_sources = vec![false; slots];
+    // outside what the state had decided), so a discrete state with one symbolic state needs
+    // neither the subtraction nor the inclusion tests.
+    let mut merged: Vec<Vec<(RawAction, Federation)>> =
+        vec![Vec::new(); game.product.discrete_states.len()];
     for (number, rule) in raw_rules.iter().enumerate() {
         if number % 256 == 255 {
             budget.check(game.memory_bytes)?;
         }
-        let slot = game.states[rule.state].discrete.0 as usize;
-        if *first_source[slot].get_or_insert(rule.state) != rule.state {
-            several_sources[slot] = true;
-        }
-        let disjoint = !several_sources[slot];
-        let rules = &mut merged[slot];
+        let discrete = game.states[rule.state].discrete;
+        let disjoint = game.has_one_state(discrete);
+        let rules = &mut merged[discrete.0 as usize];
         let mut zone = rule.zone.clone();
         if !disjoint {
             for (action, covered) in rules.iter() {

@@ -246,7 +246,8 @@ impl Federation {
     /// `self \ other` without inclusion tests among the pieces, for a federation whose DBMs
     /// are pairwise disjoint, as [`Federation::zone_minus`] gives them (the pieces of one DBM are
     /// disjoint and lie in it, so they stay so), or one that is [reduced](Federation::reduce)
-    /// next (which merges a DBM into one that includes it).
+    /// later (which merges a DBM into one that includes it): as with
+    /// [`Federation::add_unpruned`], the set is the same, but one DBM may lie in another.
     pub fn subtract_unpruned(&mut self, other: &Subtrahend<'_>) {
         self.subtract_each(other, Vec::push);
     }
