@@ -659,6 +659,9 @@ impl Game<'_> {
         // target's discrete state, which need not have decided the same points.
         let decided = Subtrahend::new(&state.decided);
         bad.subtract_prepared(&decided);
+        // `Pred_t` tries every DBM of `good` against every DBM of `bad`, and `bad` comes from the
+        // targets' undecided parts, which are kept as disjoint, unmerged pieces.
+        bad.reduce();
         let mut winning = good.predt_restricted(&bad, zone);
         if state.evaluations >= COVERED_CHECK && winning.len() >= COVERED_CHECK {
             winning.drop_covered();
