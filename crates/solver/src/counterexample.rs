@@ -2,7 +2,8 @@
 //! spoiling strategy, in network terms (moves, exact times and clock values), from the initial
 //! state to the point where the controller has lost.
 
-use std::collections::{HashMap, VecDeque};
+use rustc_hash::FxHashMap;
+use std::collections::VecDeque;
 use std::fmt::Write;
 
 use pursue_tga::{EdgeId, Network, TemplateId};
@@ -446,7 +447,7 @@ impl<'g> Player<'g, '_> {
         let key = |symbolic: StateId, frame: &Option<Permutation>, concrete: &Concrete| {
             (symbolic, frame.clone(), concrete.locations.clone(), concrete.values.clone())
         };
-        let mut visited = HashMap::from([(key(initial, &self.frame, &concrete), None)]);
+        let mut visited = FxHashMap::from_iter([(key(initial, &self.frame, &concrete), None)]);
         while self.steps.len() < MAX_STEPS {
             let state = &self.game.states[symbolic];
             if contains(&state.decided, &concrete.clocks) {

@@ -26,7 +26,7 @@
 //! have the same invariant and the same edges (guard, resets, controllability, target class).
 //! Its clocks, invariants and moves stay in the game, so forced moves and ties are unchanged.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use pursue_tga::{
     ClockId, EdgeId, Expr, LocationId, Network, Synchronisation, Template, TemplateId, VariableId,
@@ -70,7 +70,7 @@ pub(crate) struct DeadProcesses {
     /// it takes the process into the goal ([`must_receive_into`]).
     winning_channels: Vec<Vec<Vec<bool>>>,
     /// Per live key (the locations and values of the other processes): the dead candidates.
-    cache: HashMap<LivePart, Box<[usize]>>,
+    cache: FxHashMap<LivePart, Box<[usize]>>,
 }
 
 /// An expression and the variables it reads, sorted.
@@ -126,7 +126,7 @@ impl DeadProcesses {
             reads: Vec::new(),
             goal_locations: Vec::new(),
             winning_channels: Vec::new(),
-            cache: HashMap::new(),
+            cache: FxHashMap::default(),
         }
     }
 
@@ -274,7 +274,7 @@ impl DeadProcesses {
             reads,
             goal_locations,
             winning_channels,
-            cache: HashMap::new(),
+            cache: FxHashMap::default(),
         }
     }
 

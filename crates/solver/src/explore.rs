@@ -3,7 +3,7 @@
 //! one enabled receiving edge of every other process that has one) and the zone operations of a
 //! move, forward (successor zones) and backward (one-move predecessors).
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use pursue_tga::{
     ClockConstraint, DbmAtom, EdgeId, LocationId, Network, Synchronisation, TemplateId,
@@ -70,14 +70,14 @@ pub(crate) struct Product<'n> {
     local_bounds: Vec<Box<[i32]>>,
     /// Per discrete state: the conjunction of its locations' invariants.
     local_invariants: Vec<Box<[Constraint]>>,
-    discrete_index: HashMap<DiscreteState, DiscreteId>,
+    discrete_index: FxHashMap<DiscreteState, DiscreteId>,
     pub(crate) moves: Vec<Move>,
-    move_index: HashMap<Move, MoveId>,
+    move_index: FxHashMap<Move, MoveId>,
     pub(crate) symmetry: Symmetry,
     pub(crate) dead: DeadProcesses,
     /// The permutations of the moves into states that are not canonical, each with its inverse.
     permutations: Vec<(Permutation, Permutation)>,
-    permutation_index: HashMap<Permutation, u32>,
+    permutation_index: FxHashMap<Permutation, u32>,
 }
 
 pub(crate) fn dbm_constraint(atom: DbmAtom) -> Result<Constraint, SolveError> {
@@ -156,13 +156,13 @@ impl<'n> Product<'n> {
             discrete_states: Vec::new(),
             local_bounds: Vec::new(),
             local_invariants: Vec::new(),
-            discrete_index: HashMap::new(),
+            discrete_index: FxHashMap::default(),
             moves: Vec::new(),
-            move_index: HashMap::new(),
+            move_index: FxHashMap::default(),
             symmetry,
             dead,
             permutations: Vec::new(),
-            permutation_index: HashMap::new(),
+            permutation_index: FxHashMap::default(),
         })
     }
 

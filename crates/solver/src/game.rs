@@ -24,7 +24,8 @@
 //! (or `L`) is always an under-approximation, so every intermediate result is sound, and the run
 //! can stop as soon as the initial valuation is decided.
 
-use std::collections::{HashMap, VecDeque};
+use rustc_hash::FxHashMap;
+use std::collections::VecDeque;
 
 use pursue_tga::Network;
 use pursue_zones::{Bound, Dbm, Federation, Subtrahend};
@@ -110,10 +111,10 @@ pub(crate) struct Game<'n> {
     query: Query,
     pub(crate) states: Vec<State>,
     /// The states of each discrete state, for the inclusion test.
-    by_discrete: HashMap<DiscreteId, Vec<StateId>>,
+    by_discrete: FxHashMap<DiscreteId, Vec<StateId>>,
     /// Per discrete state: its transitions, and `(goal, unsafe)` valuations.
-    transitions: HashMap<DiscreteId, Vec<Transition>>,
-    conditions: HashMap<DiscreteId, (Federation, Federation)>,
+    transitions: FxHashMap<DiscreteId, Vec<Transition>>,
+    conditions: FxHashMap<DiscreteId, (Federation, Federation)>,
     expand_queue: VecDeque<StateId>,
     evaluate_queue: VecDeque<StateId>,
     pub(crate) rules: Vec<RawRule>,
@@ -178,9 +179,9 @@ pub(crate) fn solve(
         product,
         query: query.clone(),
         states: Vec::new(),
-        by_discrete: HashMap::new(),
-        transitions: HashMap::new(),
-        conditions: HashMap::new(),
+        by_discrete: FxHashMap::default(),
+        transitions: FxHashMap::default(),
+        conditions: FxHashMap::default(),
         expand_queue: VecDeque::new(),
         evaluate_queue: VecDeque::new(),
         rules: Vec::new(),

@@ -18,7 +18,8 @@
 //! state that can be won. When the game was played on canonical states (`symmetry`), their
 //! rules are unfolded into the states of the network (see [`unfold`]).
 
-use std::collections::{HashMap, HashSet, VecDeque};
+use rustc_hash::{FxHashMap, FxHashSet};
+use std::collections::VecDeque;
 use std::fmt::Write;
 
 use pursue_tga::{Edge, LocationId, Network, Synchronisation, TemplateId, VariableId};
@@ -250,7 +251,7 @@ pub(crate) fn extract(
         Kind::Safety => safety.iter().collect(),
         Kind::Reachability if everywhere => game.rules.iter().collect(),
         Kind::Reachability => {
-            let mut moves: HashMap<StateId, Vec<MoveId>> = HashMap::new();
+            let mut moves: FxHashMap<StateId, Vec<MoveId>> = FxHashMap::default();
             for rule in &game.rules {
                 let taken = moves.entry(rule.state).or_default();
                 if let RawAction::Take(movement) = rule.action {
@@ -356,9 +357,9 @@ fn unfold(
 ) -> Result<Vec<StrategyState>, UnknownReason> {
     let product = &game.product;
     let start = (0, game.initial_permutation.clone());
-    let mut seen = HashSet::from([start.clone()]);
+    let mut seen = FxHashSet::from_iter([start.clone()]);
     let mut queue = VecDeque::from([start]);
-    let mut met = HashSet::new();
+    let mut met = FxHashSet::default();
     let mut states = Vec::new();
     while let Some((id, frame)) = queue.pop_front() {
         if seen.len() % 256 == 255 {
