@@ -2,12 +2,12 @@
 //! spoiling strategy, in network terms (moves, exact times and clock values), from the initial
 //! state to the point where the controller has lost.
 
-use rustc_hash::FxHashMap;
 use std::collections::VecDeque;
 use std::fmt::Write;
 
 use pursue_tga::{EdgeId, Network, TemplateId};
 use pursue_zones::{Bound, Dbm, Federation};
+use rustc_hash::FxHashMap;
 
 use crate::Query;
 use crate::explore::{DiscreteState, Move};

@@ -26,11 +26,10 @@
 //! have the same invariant and the same edges (guard, resets, controllability, target class).
 //! Its clocks, invariants and moves stay in the game, so forced moves and ties are unchanged.
 
-use rustc_hash::FxHashMap;
-
 use pursue_tga::{
     ClockId, EdgeId, Expr, LocationId, Network, Synchronisation, Template, TemplateId, VariableId,
 };
+use rustc_hash::FxHashMap;
 
 use crate::Query;
 use crate::condition::Condition;

@@ -3,12 +3,11 @@
 //! one enabled receiving edge of every other process that has one) and the zone operations of a
 //! move, forward (successor zones) and backward (one-move predecessors).
 
-use rustc_hash::FxHashMap;
-
 use pursue_tga::{
     ClockConstraint, DbmAtom, EdgeId, LocationId, Network, Synchronisation, TemplateId,
 };
 use pursue_zones::{Bound, Constraint, Dbm, Federation, Strictness};
+use rustc_hash::FxHashMap;
 
 use crate::SolveError;
 use crate::dead::DeadProcesses;
@@ -44,12 +43,13 @@ pub(crate) struct Transition {
     pub(crate) target: DiscreteId,
     /// Every participant's edge is the controller's.
     pub(crate) controllable: bool,
-    pub(crate) guard: Vec<Constraint>,
+    pub(crate) guard: Box<[Constraint]>,
     /// Clock indices set to 0.
-    pub(crate) resets: Vec<usize>,
+    pub(crate) resets: Box<[usize]>,
     /// Set when an update leaves a variable's range: taking the move is an error of the model
     /// (UPPAAL stops there too), reported only if the move is enabled by the clocks as well.
-    pub(crate) error: Option<SolveError>,
+    /// Boxed, since it is rare and every discrete state keeps its moves.
+    pub(crate) error: Option<Box<SolveError>>,
     /// When the move leads to a state that is not canonical: the permutation (an index into
     /// [`Product::permutation`]) that maps it to `target`, its canonical form.
     pub(crate) permutation: Option<u32>,
@@ -282,7 +282,7 @@ impl<'n> Product<'n> {
             return Ok(next);
         }
         if let Some(error) = &transition.error {
-            return Err(error.clone());
+            return Err(SolveError::clone(error));
         }
         for &clock in &transition.resets {
             next.reset(clock, 0);
@@ -394,6 +394,8 @@ impl<'n> Product<'n> {
                 }
             }
         }
+        // Kept for as long as the state: no room to grow.
+        out.shrink_to_fit();
         Ok(out)
     }
 
@@ -448,16 +450,16 @@ impl<'n> Product<'n> {
                         values[update.variable.index()] = value;
                     }
                     Ok(value) => {
-                        error = Some(SolveError::Evaluation(format!(
+                        error = Some(Box::new(SolveError::Evaluation(format!(
                             "`{}` would become {value}, outside [{}, {}] (an edge of `{}`)",
                             variable.name, variable.min, variable.max, template.name
-                        )));
+                        ))));
                     }
                     Err(cause) => {
-                        error = Some(SolveError::Evaluation(format!(
+                        error = Some(Box::new(SolveError::Evaluation(format!(
                             "an update of `{}`: {cause}",
                             template.name
-                        )));
+                        ))));
                     }
                 }
             }
@@ -480,7 +482,15 @@ impl<'n> Product<'n> {
                 id
             }
         };
-        Ok(Transition { id, target, controllable, guard, resets, error, permutation })
+        Ok(Transition {
+            id,
+            target,
+            controllable,
+            guard: guard.into_boxed_slice(),
+            resets: resets.into_boxed_slice(),
+            error,
+            permutation,
+        })
     }
 
     fn intern_permutation(&mut self, permutation: Permutation) -> u32 {

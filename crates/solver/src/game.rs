@@ -24,11 +24,11 @@
 //! (or `L`) is always an under-approximation, so every intermediate result is sound, and the run
 //! can stop as soon as the initial valuation is decided.
 
-use rustc_hash::FxHashMap;
 use std::collections::VecDeque;
 
 use pursue_tga::Network;
-use pursue_zones::{Bound, Dbm, Federation, Subtrahend};
+use pursue_zones::{Bound, Constraint, Dbm, Federation, Subtrahend};
+use rustc_hash::FxHashMap;
 
 use crate::budget::{Budget, Progress};
 use crate::counterexample;
@@ -481,7 +481,15 @@ impl Game<'_> {
         let discrete = self.states[id].discrete;
         if !self.transitions.contains_key(&discrete) {
             let transitions = self.product.transitions(discrete)?;
-            let bytes = (transitions.len() * 96) as u64;
+            let bytes: usize = transitions
+                .iter()
+                .map(|t| {
+                    size_of::<Transition>()
+                        + size_of_val::<[Constraint]>(&t.guard)
+                        + size_of_val::<[usize]>(&t.resets)
+                })
+                .sum();
+            let bytes = bytes as u64;
             self.transitions.insert(discrete, transitions);
             let state_bytes = {
                 let s = self.product.discrete(discrete);

@@ -18,12 +18,12 @@
 //! state that can be won. When the game was played on canonical states (`symmetry`), their
 //! rules are unfolded into the states of the network (see [`unfold`]).
 
-use rustc_hash::{FxHashMap, FxHashSet};
 use std::collections::VecDeque;
 use std::fmt::Write;
 
 use pursue_tga::{Edge, LocationId, Network, Synchronisation, TemplateId, VariableId};
 use pursue_zones::{Dbm, Federation, Subtrahend};
+use rustc_hash::{FxHashMap, FxHashSet};
 use serde::Serialize;
 
 use crate::UnknownReason;
