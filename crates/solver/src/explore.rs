@@ -43,9 +43,6 @@ pub(crate) struct Transition {
     pub(crate) target: DiscreteId,
     /// Every participant's edge is the controller's.
     pub(crate) controllable: bool,
-    pub(crate) guard: Box<[Constraint]>,
-    /// Clock indices set to 0.
-    pub(crate) resets: Box<[usize]>,
     /// Set when an update leaves a variable's range: taking the move is an error of the model
     /// (UPPAAL stops there too), reported only if the move is enabled by the clocks as well.
     /// Boxed, since it is rare and every discrete state keeps its moves.
@@ -53,6 +50,13 @@ pub(crate) struct Transition {
     /// When the move leads to a state that is not canonical: the permutation (an index into
     /// [`Product::permutation`]) that maps it to `target`, its canonical form.
     pub(crate) permutation: Option<u32>,
+}
+
+/// The clock guard and resets of a move.
+struct ClockPart {
+    guard: Box<[Constraint]>,
+    /// Clock indices set to 0.
+    resets: Box<[usize]>,
 }
 
 /// The interned discrete part of the product and the zone operations of its moves.
@@ -72,6 +76,10 @@ pub(crate) struct Product<'n> {
     local_invariants: Vec<Box<[Constraint]>>,
     discrete_index: FxHashMap<DiscreteState, DiscreteId>,
     pub(crate) moves: Vec<Move>,
+    /// Per move: what it does to the clocks, shared by every discrete state it leaves.
+    clock_parts: Vec<ClockPart>,
+    /// What `moves`, `clock_parts` and `move_index` hold, for the memory estimate.
+    pub(crate) move_bytes: usize,
     move_index: FxHashMap<Move, MoveId>,
     pub(crate) symmetry: Symmetry,
     pub(crate) dead: DeadProcesses,
@@ -158,6 +166,8 @@ impl<'n> Product<'n> {
             local_invariants: Vec::new(),
             discrete_index: FxHashMap::default(),
             moves: Vec::new(),
+            clock_parts: Vec::new(),
+            move_bytes: 0,
             move_index: FxHashMap::default(),
             symmetry,
             dead,
@@ -277,14 +287,15 @@ impl<'n> Product<'n> {
         zone: &Dbm,
         transition: &Transition,
     ) -> Result<Dbm, SolveError> {
+        let ClockPart { guard, resets } = self.clock_part(transition);
         let mut next = zone.clone();
-        if !next.constrain_all(transition.guard.iter().copied()) {
+        if !next.constrain_all(guard.iter().copied()) {
             return Ok(next);
         }
         if let Some(error) = &transition.error {
             return Err(SolveError::clone(error));
         }
-        for &clock in &transition.resets {
+        for &clock in resets {
             next.reset(clock, 0);
         }
         if let Some(index) = transition.permutation {
@@ -301,8 +312,9 @@ impl<'n> Product<'n> {
         transition: &Transition,
         into: &Federation,
     ) -> Federation {
+        let ClockPart { guard, resets } = self.clock_part(transition);
         let mut source = zone.clone();
-        if !source.constrain_all(transition.guard.iter().copied()) {
+        if !source.constrain_all(guard.iter().copied()) {
             return Federation::empty(self.dim);
         }
         // DBM by DBM, and not pruned: every caller unites the result into a set that prunes
@@ -314,7 +326,7 @@ impl<'n> Product<'n> {
             |clock: usize| permutation.map_or(clock, |(forward, _)| forward.clock(clock));
         for dbm in into.iter() {
             // Most DBMs of a delay-closed target set hold no point where a reset clock is 0.
-            if transition.resets.iter().any(|&c| dbm.bound(0, in_target(c)) < Bound::LE_ZERO) {
+            if resets.iter().any(|&c| dbm.bound(0, in_target(c)) < Bound::LE_ZERO) {
                 continue;
             }
             // `into` is a set of the canonical target: back into the target the move reaches.
@@ -323,10 +335,10 @@ impl<'n> Product<'n> {
                 None => dbm.clone(),
             };
             let at_reset = |clock: &usize| piece.constrain(Constraint::upper(*clock, Bound::le(0)));
-            if !transition.resets.iter().all(at_reset) {
+            if !resets.iter().all(at_reset) {
                 continue;
             }
-            for &clock in &transition.resets {
+            for &clock in resets {
                 piece.free(clock);
             }
             if piece.intersect(&source) {
@@ -423,8 +435,6 @@ impl<'n> Product<'n> {
         let network = self.network;
         let mut locations = current.locations.clone();
         let mut values = current.values.clone();
-        let mut guard = Vec::new();
-        let mut resets = Vec::new();
         let mut controllable = true;
         let mut error = None;
         for &(process, edge_id) in &edges {
@@ -432,12 +442,6 @@ impl<'n> Product<'n> {
             let edge = template.edge(edge_id);
             controllable &= edge.controllable;
             locations[process.index()] = edge.target;
-            guard.extend(self.guards[process.index()][edge_id.index()].iter().copied());
-            for &clock in &edge.resets {
-                if !resets.contains(&clock.index()) {
-                    resets.push(clock.index());
-                }
-            }
             // The sender's updates run first, then each receiver's, each seeing the ones
             // before it, as in UPPAAL.
             for update in &edge.updates {
@@ -472,25 +476,38 @@ impl<'n> Product<'n> {
             let (target, permutation) = self.intern_canonical(state);
             (target, permutation.map(|p| self.intern_permutation(p)))
         };
-        let movement = Move { edges };
-        let id = match self.move_index.get(&movement) {
-            Some(&id) => id,
-            None => {
-                let id = MoveId(self.moves.len() as u32);
-                self.moves.push(movement.clone());
-                self.move_index.insert(movement, id);
-                id
+        let id = self.intern_move(Move { edges });
+        Ok(Transition { id, target, controllable, error, permutation })
+    }
+
+    fn intern_move(&mut self, movement: Move) -> MoveId {
+        if let Some(&id) = self.move_index.get(&movement) {
+            return id;
+        }
+        let mut guard = Vec::new();
+        let mut resets = Vec::new();
+        for &(process, edge_id) in &movement.edges {
+            guard.extend(self.guards[process.index()][edge_id.index()].iter().copied());
+            for &clock in &self.network.template(process).edge(edge_id).resets {
+                if !resets.contains(&clock.index()) {
+                    resets.push(clock.index());
+                }
             }
-        };
-        Ok(Transition {
-            id,
-            target,
-            controllable,
-            guard: guard.into_boxed_slice(),
-            resets: resets.into_boxed_slice(),
-            error,
-            permutation,
-        })
+        }
+        let id = MoveId(self.moves.len() as u32);
+        self.move_bytes += size_of::<ClockPart>()
+            + size_of_val::<[Constraint]>(&guard)
+            + size_of_val::<[usize]>(&resets)
+            + 2 * (size_of::<Move>() + size_of_val::<[(TemplateId, EdgeId)]>(&movement.edges));
+        self.clock_parts
+            .push(ClockPart { guard: guard.into_boxed_slice(), resets: resets.into_boxed_slice() });
+        self.moves.push(movement.clone());
+        self.move_index.insert(movement, id);
+        id
+    }
+
+    fn clock_part(&self, transition: &Transition) -> &ClockPart {
+        &self.clock_parts[transition.id.0 as usize]
     }
 
     fn intern_permutation(&mut self, permutation: Permutation) -> u32 {

@@ -27,7 +27,7 @@
 use std::collections::VecDeque;
 
 use pursue_tga::Network;
-use pursue_zones::{Bound, Constraint, Dbm, Federation, Subtrahend};
+use pursue_zones::{Bound, Dbm, Federation, Subtrahend};
 use rustc_hash::FxHashMap;
 
 use crate::budget::{Budget, Progress};
@@ -480,16 +480,10 @@ impl Game<'_> {
         }
         let discrete = self.states[id].discrete;
         if !self.transitions.contains_key(&discrete) {
+            let move_bytes = self.product.move_bytes;
             let transitions = self.product.transitions(discrete)?;
-            let bytes: usize = transitions
-                .iter()
-                .map(|t| {
-                    size_of::<Transition>()
-                        + size_of_val::<[Constraint]>(&t.guard)
-                        + size_of_val::<[usize]>(&t.resets)
-                })
-                .sum();
-            let bytes = bytes as u64;
+            let new_moves = self.product.move_bytes - move_bytes;
+            let bytes = (transitions.len() * size_of::<Transition>() + new_moves) as u64;
             self.transitions.insert(discrete, transitions);
             let state_bytes = {
                 let s = self.product.discrete(discrete);
