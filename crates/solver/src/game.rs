@@ -76,7 +76,6 @@ pub(crate) struct State {
     pub(crate) goal: Federation,
     /// Reachability: `Z ∩ ¬safe ∩ ¬goal`. Safety: `Z ∩ ¬safe`.
     pub(crate) bad: Federation,
-    pub(crate) lock: Federation,
     /// Safety: the losing set in the order it was found, each part with the evaluation that
     /// added it (0: unsafe from the start), so that a spoiling play can always move to an older
     /// part (see `counterexample`). Reachability: empty.
@@ -413,7 +412,6 @@ impl Game<'_> {
             + federation_bytes(&state.decided)
             + federation_bytes(&state.goal)
             + federation_bytes(&state.bad)
-            + federation_bytes(&state.lock)
             + federation_bytes(&state.undecided)
             + 160
     }
@@ -437,7 +435,6 @@ impl Game<'_> {
                 (bad.clone(), fully_bad)
             }
         };
-        let lock = self.product.time_lock(discrete, &zone);
         let layers = match self.kind {
             Kind::Safety if !decided.is_empty() => vec![(0, decided.clone())],
             _ => Vec::new(),
@@ -451,7 +448,6 @@ impl Game<'_> {
             decided,
             goal,
             bad,
-            lock,
             layers,
             undecided,
             fixed: None,
@@ -584,7 +580,8 @@ impl Game<'_> {
         if state.fixed.is_some() {
             return;
         }
-        let mut stuck = state.lock.clone();
+        // Computed here, not kept with the state: it is read once (and by the safety rules).
+        let mut stuck = self.product.time_lock(state.discrete, &state.zone);
         let safe_time_locks = self.kind == Kind::Safety && self.time_locks_are_safe;
         if !stuck.is_empty() && !safe_time_locks {
             let transitions = &self.transitions[&state.discrete];

@@ -154,7 +154,7 @@ fn safety_rules(game: &Game<'_>, id: StateId, rules: &mut Vec<RawRule>) {
         return;
     }
     let mut danger = state.decided.clone();
-    danger.union(&state.lock);
+    danger.union(&game.product.time_lock(state.discrete, &state.zone));
     danger.down();
     danger.intersect_dbm(&state.zone);
     let mut urgent = not_losing.clone();
