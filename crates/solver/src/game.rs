@@ -681,7 +681,11 @@ impl Game<'_> {
         undecided.subtract_unpruned(&Subtrahend::new(&new_part));
         self.grow(id, winning, undecided);
         let grown = new_part.clone();
+        let recorded = self.rules.len();
         strategy::record_reachability(&mut self.rules, id, new_part, takes);
+        let rule_bytes =
+            self.rules[recorded..].iter().map(|rule| federation_bytes(&rule.zone)).sum();
+        self.account(rule_bytes, 0);
         Some(grown)
     }
 

@@ -120,7 +120,7 @@ pub(crate) enum RawAction {
 pub(crate) struct RawRule {
     /// The symbolic state whose evaluation found it.
     state: StateId,
-    zone: Federation,
+    pub(crate) zone: Federation,
     action: RawAction,
 }
 
