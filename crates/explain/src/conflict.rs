@@ -88,6 +88,7 @@ pub(crate) fn smallest_unfeasible(
             time_limit: Some(remaining),
             memory_limit_bytes: options.memory_limit_bytes,
             time_locks_are_safe: options.time_locks_are_safe,
+            threads: options.threads,
             ..SolveOptions::default()
         };
         let verdict = pursue_solver::solve(&network, &query, solve_options).map(|s| s.verdict);

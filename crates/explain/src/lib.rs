@@ -41,6 +41,8 @@ pub struct ExplainOptions {
     pub memory_limit_bytes: Option<u64>,
     /// See [`SolveOptions::time_locks_are_safe`].
     pub time_locks_are_safe: bool,
+    /// See [`SolveOptions::threads`].
+    pub threads: Option<usize>,
     /// The time to spend solving subsets of the objectives. `None` (the default): what is left
     /// of twice the main solve's time once the verdict is read, so that explaining at most
     /// doubles the time to a verdict.
@@ -113,6 +115,7 @@ pub fn explain_with_progress(
             time_limit: options.time_limit,
             memory_limit_bytes: options.memory_limit_bytes,
             time_locks_are_safe: options.time_locks_are_safe,
+            threads: options.threads,
             progress,
             ..SolveOptions::default()
         },

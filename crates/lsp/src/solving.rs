@@ -114,6 +114,10 @@ pub fn solve_text(
             .then(|| Duration::from_secs(u64::from(settings.timeout_seconds))),
         memory_limit_bytes: (settings.max_memory_mib > 0)
             .then(|| u64::from(settings.max_memory_mib).saturating_mul(1 << 20)),
+        // A core is left to the editor and to the server's answers while the solve runs.
+        threads: Some(
+            std::thread::available_parallelism().map_or(1, |n| n.get()).saturating_sub(1).max(1),
+        ),
         ..ExplainOptions::default()
     };
     let outcome =

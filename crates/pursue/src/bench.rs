@@ -54,6 +54,9 @@ pub(crate) struct BenchArgs {
     /// The memory budget of one solve (the solver's estimate of its data).
     #[arg(long, value_name = "MIB", default_value_t = 8192)]
     max_memory: u64,
+    /// Threads for each solve (default: one per core).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    threads: Option<u32>,
     #[arg(long, value_enum, default_value_t = Profiles::Both)]
     semantics: Profiles,
     #[arg(long, value_enum, default_value_t = BenchFormat::Table)]
@@ -72,6 +75,8 @@ pub(crate) struct BenchOneArgs {
     timeout: f64,
     #[arg(long, value_name = "MIB")]
     max_memory: u64,
+    #[arg(long, value_name = "N")]
+    threads: Option<u32>,
     file: PathBuf,
 }
 
@@ -108,6 +113,7 @@ pub(crate) fn run_one(arguments: &BenchOneArgs) -> u8 {
     let options = SolveOptions {
         time_limit: Some(Duration::from_secs_f64(arguments.timeout)),
         memory_limit_bytes: Some(arguments.max_memory.saturating_mul(1 << 20)),
+        threads: arguments.threads.map(|n| n as usize),
         ..SolveOptions::default()
     };
     let rss_before_solve_bytes = process_status_bytes("VmRSS");
@@ -209,6 +215,7 @@ fn run_child(
         .arg(arguments.timeout.to_string())
         .arg("--max-memory")
         .arg(arguments.max_memory.to_string())
+        .args(arguments.threads.map(|n| format!("--threads={n}")))
         .arg(file)
         .stdin(Stdio::null())
         .stdout(Stdio::piped())

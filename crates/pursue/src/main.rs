@@ -117,6 +117,10 @@ struct GameArgs {
     /// invariant bound; `forbidden` (default): it may not.
     #[arg(long, value_enum, default_value_t = TimeLocks::Forbidden)]
     time_locks: TimeLocks,
+    /// Threads for the solver (default: one per core). The verdict, the statistics and the
+    /// strategy do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    threads: Option<u32>,
     /// Read an UPPAAL-TIGA model instead of a PuRSUE-ML file.
     #[arg(long, value_name = "MODEL.xml", conflicts_with = "file")]
     uppaal: Option<PathBuf>,
@@ -143,6 +147,7 @@ impl GameArgs {
             timeout_seconds: self.timeout,
             max_memory_mib: self.max_memory,
             time_locks_are_safe: self.time_locks == TimeLocks::Tiga,
+            threads: self.threads.map(|n| n as usize),
         }
     }
 }

@@ -26,6 +26,7 @@ pub(crate) struct Limits {
     pub(crate) timeout_seconds: Option<f64>,
     pub(crate) max_memory_mib: Option<u64>,
     pub(crate) time_locks_are_safe: bool,
+    pub(crate) threads: Option<usize>,
 }
 
 fn read(path: &Path) -> Result<String, u8> {
@@ -86,6 +87,7 @@ fn run(input: &Input<'_>, limits: &Limits) -> Result<(Network, String, Solution)
         time_limit: limits.time_limit(),
         memory_limit_bytes: limits.memory_limit_bytes(),
         time_locks_are_safe: limits.time_locks_are_safe,
+        threads: limits.threads,
         ..SolveOptions::default()
     };
     match pursue_solver::solve(&network, &query, options) {
@@ -112,6 +114,7 @@ fn explain(file: &Path, profile: Profile, limits: &Limits) -> Result<Explained, 
         time_limit: limits.time_limit(),
         memory_limit_bytes: limits.memory_limit_bytes(),
         time_locks_are_safe: limits.time_locks_are_safe,
+        threads: limits.threads,
         ..ExplainOptions::default()
     };
     match pursue_explain::explain(&model, profile, &options) {

@@ -20,6 +20,17 @@ fn generated(thieves: u32, speed: &str) -> String {
     String::from_utf8(output.stdout).expect("UTF-8 model")
 }
 
+/// Writes the model with `thieves` thieves into the scratch folder as `name`.
+fn write(name: &str, thieves: &str, speed: &str) -> PathBuf {
+    let folder = folder();
+    let written = common::run(
+        &folder,
+        &["generate", "catch-the-thief", "--thieves", thieves, speed, "-o", name],
+    );
+    assert_eq!(written.status.code(), Some(0), "{}", String::from_utf8_lossy(&written.stderr));
+    folder
+}
+
 #[test]
 fn two_thieves_fast() {
     expect![[r#"
@@ -113,14 +124,9 @@ fn every_size_up_to_eight_checks_clean_and_is_formatted() {
 
 #[test]
 fn one_thief_is_caught_only_by_the_fast_robot() {
-    let folder = folder();
     for (speed, status) in [("--fast", 0), ("--slow", 1)] {
         let name = format!("solve-1{speed}.pml");
-        let written = common::run(
-            &folder,
-            &["generate", "catch-the-thief", "--thieves", "1", speed, "-o", &name],
-        );
-        assert_eq!(written.status.code(), Some(0));
+        let folder = write(&name, "1", speed);
         for semantics in ["paper", "original"] {
             let output = common::run(&folder, &["solve", "--semantics", semantics, &name]);
             assert_eq!(
@@ -152,13 +158,8 @@ fn the_speed_must_be_given_once() {
 /// variable took 3,984 (docs/solver.md, "Dead processes").
 #[test]
 fn a_caught_thief_takes_no_further_part() {
-    let folder = folder();
     let name = "dead-2--slow.pml";
-    let written = common::run(
-        &folder,
-        &["generate", "catch-the-thief", "--thieves", "2", "--slow", "-o", name],
-    );
-    assert_eq!(written.status.code(), Some(0));
+    let folder = write(name, "2", "--slow");
     let output = common::run(&folder, &["solve", "--format", "json", name]);
     let json: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
     let summary = format!(
@@ -166,4 +167,33 @@ fn a_caught_thief_takes_no_further_part() {
         json["verdict"], json["explored_states"], json["self_contained_processes"]
     );
     expect![[r#""unfeasible" after 2232 states; 2 processes can die"#]].assert_eq(&summary);
+}
+
+/// `--threads` changes nothing but the time: with two thieves (the paper's profile), enough
+/// states wait at once 35 times for a batch of them to be evaluated ahead on a second thread
+/// (docs/solver.md, "Evaluations on several cores").
+#[test]
+fn two_threads_play_the_run_of_one() {
+    let name = "threads-2--fast.pml";
+    let folder = write(name, "2", "--fast");
+    let run = |command: &str, threads: &str| {
+        let output =
+            common::run(&folder, &[command, "--format", "json", "--threads", threads, name]);
+        assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
+        let mut json: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+        if let Some(fields) = json.as_object_mut() {
+            fields.remove("elapsed_ms");
+        }
+        json
+    };
+    let strategy = run("strategy", "1");
+    assert!(run("strategy", "2") == strategy, "two threads gave another strategy");
+    let one = run("solve", "1");
+    assert_eq!(run("solve", "2"), one, "two threads played another run");
+    expect![[r#"feasible: 2216 states, 16256 evaluations"#]].assert_eq(&format!(
+        "{}: {} states, {} evaluations",
+        one["verdict"].as_str().unwrap_or_default(),
+        one["explored_states"],
+        one["evaluations"]
+    ));
 }

@@ -25,6 +25,7 @@
 //! can stop as soon as the initial valuation is decided.
 
 use std::collections::VecDeque;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use pursue_tga::Network;
 use pursue_zones::{Bound, Dbm, Federation, Subtrahend};
@@ -57,6 +58,15 @@ const EXPANSIONS: usize = 256;
 /// (original), whose states are evaluated three times on average, runs 1.5 % more instructions
 /// (9.5 % when every state's sets were tried).
 const COVERED_CHECK: usize = 8;
+
+/// With more than one thread, and at least this many states queued for evaluation, the first
+/// [`BATCH`] of them are a batch: those that no successor precedes in it are evaluated at
+/// once, on every thread, against the sets as they are. Then the batch is taken in queue order,
+/// as one thread takes it, and each of those states finds its successors as they were, so the
+/// result computed ahead is the one a single thread computes: the run is the same, step for
+/// step. A second thread pays only in bursts of some milliseconds (docs/solver.md).
+const BATCHES_FROM: usize = 128;
+const BATCH: usize = 1024;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Kind {
@@ -104,6 +114,15 @@ struct Fixed {
     stuck: Federation,
 }
 
+/// What an evaluation found: the state's new decided and undecided sets, the points it
+/// decided, and the strategy's rules for them.
+struct Growth {
+    decided: Federation,
+    undecided: Federation,
+    new_part: Federation,
+    rules: Vec<RawRule>,
+}
+
 pub(crate) struct Game<'n> {
     pub(crate) kind: Kind,
     pub(crate) product: Product<'n>,
@@ -130,6 +149,8 @@ pub(crate) struct Game<'n> {
     reopened: usize,
     /// Maps the initial state to state 0 when the initial state is not canonical.
     pub(crate) initial_permutation: Option<Permutation>,
+    /// See [`SolveOptions::threads`].
+    threads: usize,
 }
 
 pub(crate) fn solve(
@@ -192,6 +213,10 @@ pub(crate) fn solve(
         expanding: None,
         reopened: 0,
         initial_permutation: None,
+        threads: options
+            .threads
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .max(1),
     };
     let (initial_discrete, initial_permutation) = game.product.initial();
     game.initial_permutation = initial_permutation;
@@ -227,10 +252,8 @@ pub(crate) fn solve(
         // Backward first for both kinds. UPPAAL-TIGA explores safety games forward first, but
         // propagating losing sets early stops losing games long before the state space is
         // exhausted (docs/solver.md).
-        if let Some(state) = game.evaluate_queue.pop_front() {
-            game.states[state].queued = false;
-            game.evaluate(state)?;
-            steps += 1;
+        if !game.evaluate_queue.is_empty() {
+            steps += game.evaluate_next() as u64;
             continue;
         }
         if game.expand_queue.is_empty() {
@@ -530,26 +553,138 @@ impl Game<'_> {
         }
     }
 
-    fn evaluate(&mut self, id: StateId) -> Result<(), SolveError> {
+    /// Evaluates the states at the front of the queue: one, or a batch (see
+    /// [`BATCHES_FROM`]). Returns how many.
+    fn evaluate_next(&mut self) -> usize {
+        if self.threads < 2 || self.evaluate_queue.len() < BATCHES_FROM {
+            if let Some(id) = self.evaluate_queue.pop_front() {
+                self.evaluate(id, None);
+            }
+            return 1;
+        }
+        let batch: Vec<StateId> = self.evaluate_queue.iter().take(BATCH).copied().collect();
+        let turns: FxHashMap<StateId, usize> =
+            batch.iter().enumerate().map(|(turn, &id)| (id, turn)).collect();
+        // Computed ahead: the states none of whose successors is evaluated before them in the
+        // batch, so that what they read is still as it is now at their turn. A state evaluated
+        // for the first time is left to its turn, where its `Fixed` part is computed and
+        // counted as one thread would.
+        let jobs: Vec<(StateId, usize)> = batch
+            .iter()
+            .enumerate()
+            .filter(|&(turn, &id)| {
+                let state = &self.states[id];
+                let read_first = |&(_, target): &(usize, StateId)| {
+                    turns.get(&target).is_none_or(|&theirs| theirs >= turn)
+                };
+                !state.stale
+                    && state.fixed.is_some()
+                    && state.successors.iter().flatten().all(read_first)
+                    && self.may_grow(id)
+            })
+            .map(|(_, &id)| (id, self.states[id].evaluations + 1))
+            .collect();
+        let mut ahead: FxHashMap<StateId, Option<Growth>> =
+            jobs.iter().map(|&(id, _)| id).zip(self.compute_all(&jobs)).collect();
+        for (turn, &id) in batch.iter().enumerate() {
+            let popped = self.evaluate_queue.pop_front();
+            debug_assert_eq!(popped, Some(id), "only evaluations take states from the queue");
+            // The run may be over: the caller looks at the initial state (state 0).
+            if self.evaluate(id, ahead.remove(&id)) && id == 0 {
+                return turn + 1;
+            }
+        }
+        batch.len()
+    }
+
+    /// Evaluates `id`, taken from the queue, with the result computed for it ahead if there is
+    /// one; returns whether its decided set grew.
+    fn evaluate(&mut self, id: StateId, ahead: Option<Option<Growth>>) -> bool {
+        self.states[id].queued = false;
         // Grown since it was queued: evaluated once its new successors are known.
         if self.states[id].stale {
-            return Ok(());
+            return false;
         }
         self.evaluations += 1;
         self.states[id].evaluations += 1;
-        let grown = match self.kind {
-            Kind::Reachability => self.evaluate_reachability(id),
-            Kind::Safety => self.evaluate_safety(id),
+        if !self.may_grow(id) {
+            return false;
+        }
+        self.fix(id);
+        let growth = match ahead {
+            Some(growth) => growth,
+            None => self.compute(id, self.states[id].evaluations),
         };
-        if let Some(new_part) = grown {
-            for index in 0..self.states[id].predecessors.len() {
-                let predecessor = self.states[id].predecessors[index];
-                if !self.states[predecessor].queued && self.affects(predecessor, id, &new_part) {
-                    self.enqueue_evaluation(predecessor);
-                }
+        let Some(Growth { decided, undecided, new_part, mut rules }) = growth else {
+            return false;
+        };
+        if self.kind == Kind::Safety {
+            self.account(federation_bytes(&new_part), 0);
+            let rank = self.evaluations;
+            self.states[id].layers.push((rank, new_part.clone()));
+        }
+        self.grow(id, decided, undecided);
+        let rule_bytes = rules.iter().map(|rule| federation_bytes(&rule.zone)).sum();
+        self.rules.append(&mut rules);
+        self.account(rule_bytes, 0);
+        for index in 0..self.states[id].predecessors.len() {
+            let predecessor = self.states[id].predecessors[index];
+            if !self.states[predecessor].queued && self.affects(predecessor, id, &new_part) {
+                self.enqueue_evaluation(predecessor);
             }
         }
-        Ok(())
+        true
+    }
+
+    /// Whether an evaluation can decide anything. In a reachability game where nothing wins
+    /// yet and no successor has winning points, W stays empty. In a safety game without a bad
+    /// point of its own and with no losing point in any successor, the controller can always
+    /// wait until one of its moves is enabled (each leads to a state that is not losing), until
+    /// a time-lock where nobody may move, or forever: L stays empty.
+    fn may_grow(&self, id: StateId) -> bool {
+        let state = &self.states[id];
+        let own = match self.kind {
+            Kind::Reachability => &state.decided,
+            Kind::Safety => &state.bad,
+        };
+        !own.is_empty()
+            || state.successors.iter().flatten().any(|&(_, t)| !self.states[t].decided.is_empty())
+    }
+
+    /// The evaluations `(state, how many it will have had)` of a batch, on every thread.
+    fn compute_all(&self, jobs: &[(StateId, usize)]) -> Vec<Option<Growth>> {
+        let threads = self.threads.min(jobs.len());
+        let next = AtomicUsize::new(0);
+        let work = || {
+            let mut done = Vec::new();
+            loop {
+                let index = next.fetch_add(1, Ordering::Relaxed);
+                let Some(&(id, nth)) = jobs.get(index) else { return done };
+                done.push((index, self.compute(id, nth)));
+            }
+        };
+        let mut results: Vec<(usize, Option<Growth>)> = std::thread::scope(|scope| {
+            // A helper the system cannot start leaves its share to the others.
+            let helpers: Vec<_> = (1..threads)
+                .filter_map(|_| std::thread::Builder::new().spawn_scoped(scope, work).ok())
+                .collect();
+            let mut results = work();
+            for helper in helpers {
+                results
+                    .extend(helper.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)));
+            }
+            results
+        });
+        results.sort_unstable_by_key(|&(index, _)| index);
+        results.into_iter().map(|(_, growth)| growth).collect()
+    }
+
+    /// What the `nth` evaluation of `id` finds, from the sets as they are.
+    fn compute(&self, id: StateId, nth: usize) -> Option<Growth> {
+        match self.kind {
+            Kind::Reachability => self.evaluate_reachability(id, nth),
+            Kind::Safety => self.evaluate_safety(id),
+        }
     }
 
     /// Whether `target`'s decided set growing by `new_part` can change `source`'s: only if
@@ -599,8 +734,7 @@ impl Game<'_> {
 
     /// Replaces a state's decided set by `decided`, which includes it: winning (and losing)
     /// sets only grow, since the targets' sets do. `undecided` is the rest of the zone.
-    fn grow(&mut self, id: StateId, mut decided: Federation, undecided: Federation) {
-        decided.reduce();
+    fn grow(&mut self, id: StateId, decided: Federation, undecided: Federation) {
         let state = &mut self.states[id];
         let before = federation_bytes(&state.decided) + federation_bytes(&state.undecided);
         let after = federation_bytes(&decided) + federation_bytes(&undecided);
@@ -609,15 +743,7 @@ impl Game<'_> {
         self.account(after, before);
     }
 
-    fn evaluate_reachability(&mut self, id: StateId) -> Option<Federation> {
-        // Nothing wins here yet and no successor has winning points: W stays empty.
-        let state = &self.states[id];
-        if state.decided.is_empty()
-            && state.successors.iter().flatten().all(|&(_, t)| self.states[t].decided.is_empty())
-        {
-            return None;
-        }
-        self.fix(id);
+    fn evaluate_reachability(&self, id: StateId, nth: usize) -> Option<Growth> {
         let dim = self.product.dim;
         let state = &self.states[id];
         let zone = &state.zone;
@@ -663,7 +789,7 @@ impl Game<'_> {
         // targets' undecided parts, which are kept as disjoint, unmerged pieces.
         bad.reduce();
         let mut winning = good.predt_restricted(&bad, zone);
-        if state.evaluations >= COVERED_CHECK && winning.len() >= COVERED_CHECK {
+        if nth >= COVERED_CHECK && winning.len() >= COVERED_CHECK {
             winning.drop_covered();
         }
         // So W only grows, `winning` already holds it, and what is new is `winning \ W`, which
@@ -679,28 +805,13 @@ impl Game<'_> {
         // less than by subtracting the whole of W from the zone again.
         let mut undecided = state.undecided.clone();
         undecided.subtract_unpruned(&Subtrahend::new(&new_part));
-        self.grow(id, winning, undecided);
-        let grown = new_part.clone();
-        let recorded = self.rules.len();
-        strategy::record_reachability(&mut self.rules, id, new_part, takes);
-        let rule_bytes =
-            self.rules[recorded..].iter().map(|rule| federation_bytes(&rule.zone)).sum();
-        self.account(rule_bytes, 0);
-        Some(grown)
+        winning.reduce();
+        let mut rules = Vec::new();
+        strategy::record_reachability(&mut rules, id, new_part.clone(), takes);
+        Some(Growth { decided: winning, undecided, new_part, rules })
     }
 
-    fn evaluate_safety(&mut self, id: StateId) -> Option<Federation> {
-        // Without a bad point of its own and with no losing point in any successor, the
-        // controller can always wait until one of its moves is enabled (each leads to a state
-        // that is not losing), until a time-lock where nobody may move, or forever: L stays
-        // empty.
-        let state = &self.states[id];
-        if state.bad.is_empty()
-            && state.successors.iter().flatten().all(|&(_, t)| self.states[t].decided.is_empty())
-        {
-            return None;
-        }
-        self.fix(id);
+    fn evaluate_safety(&self, id: StateId) -> Option<Growth> {
         let state = &self.states[id];
         let zone = &state.zone;
         let transitions = &self.transitions[&state.discrete];
@@ -738,13 +849,10 @@ impl Game<'_> {
             return None;
         }
         new_part.reduce();
-        let losing = Federation::zone_minus(zone, &wins);
-        self.account(federation_bytes(&new_part), 0);
-        let rank = self.evaluations;
-        self.states[id].layers.push((rank, new_part.clone()));
+        let mut losing = Federation::zone_minus(zone, &wins);
+        losing.reduce();
         // The zone minus `losing` is where the controller wins.
-        self.grow(id, losing, controller_wins);
-        Some(new_part)
+        Some(Growth { decided: losing, undecided: controller_wins, new_part, rules: Vec::new() })
     }
 
     /// Whether `discrete` has a single symbolic state (see [`Game::state`] for when it has two).

@@ -68,3 +68,31 @@ fn full_propagation_keeps_the_verdict() {
         assert!(full.statistics.explored_states >= early.statistics.explored_states);
     }
 }
+
+/// Evaluations are computed ahead on other threads only where one thread finds the same
+/// (docs/solver.md, "Evaluations on several cores"): the run is the same, step for step. `ct4`
+/// in the original profile queues enough states at once for 16 such batches.
+#[test]
+fn more_threads_play_the_same_run() {
+    let Some(game) =
+        common::games().into_iter().find(|g| g.name == "upstream/ct4.pml" && g.input == "original")
+    else {
+        return;
+    };
+    let query = Query::of_network(&game.network);
+    let run = |threads| {
+        let options = SolveOptions { threads: Some(threads), ..SolveOptions::default() };
+        let solution = solve(&game.network, &query, options).expect("valid");
+        let mut statistics = solution.statistics;
+        statistics.elapsed = Duration::ZERO;
+        let strategy = solution.strategy.as_ref().map(|s| s.to_text(&game.network));
+        (solution.verdict, statistics, strategy)
+    };
+    let (verdict, statistics, strategy) = run(1);
+    assert_eq!(verdict, Verdict::Feasible);
+    for threads in [2, 3] {
+        let (other_verdict, other_statistics, other_strategy) = run(threads);
+        assert_eq!((other_verdict, other_statistics), (verdict, statistics), "{threads} threads");
+        assert!(other_strategy == strategy, "{threads} threads: another strategy");
+    }
+}
