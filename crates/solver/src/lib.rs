@@ -96,8 +96,9 @@ pub struct SolveOptions<'a> {
     /// Keep exploring the moves of processes that can no longer affect the game, instead of
     /// taking them out of the discrete state (docs/solver.md, "Dead processes").
     pub without_dead_processes: bool,
-    /// Threads for evaluations; `None`: one per core. The run, its statistics and its strategy
-    /// are the same for every number (docs/solver.md, "Evaluations on several cores").
+    /// Threads for evaluations; `None`: one per core. The run, its statistics but the elapsed
+    /// time, and its strategy are the same for every number (docs/solver.md, "Evaluations on
+    /// several cores").
     pub threads: Option<usize>,
 }
 
