@@ -1,5 +1,6 @@
 //! One convex zone: a difference bound matrix in canonical form.
 
+use std::cell::RefCell;
 use std::fmt;
 
 use crate::bound::{
@@ -69,10 +70,55 @@ pub enum Relation {
 /// is the tightest bound implied by the others, the diagonal is `≤ 0`, row 0 is at most `≤ 0`)
 /// or the single empty matrix of its dimension, whose entries are all `< 0`. So the derived
 /// `Eq` and `Hash` are set equality and a hash of the set.
-#[derive(Clone, PartialEq, Eq, Hash)]
+#[derive(PartialEq, Eq, Hash)]
 pub struct Dbm {
     dim: usize,
     bounds: Box<[i32]>,
+}
+
+thread_local! {
+    /// The matrices of dropped DBMs, for the next clones of the same size. A solver clones and
+    /// drops millions of DBMs, and taking a matrix from here costs less than the allocator does
+    /// (1.6 to 5.2 % of the instructions of the solver's benchmark games, docs/performance.md).
+    static SPARE_MATRICES: RefCell<Vec<Box<[i32]>>> = const { RefCell::new(Vec::new()) };
+}
+
+/// How many spare matrices a thread keeps at most.
+const SPARE_LIMIT: usize = 1024;
+
+impl Clone for Dbm {
+    fn clone(&self) -> Dbm {
+        let len = self.bounds.len();
+        // The list is out of reach while the thread ends; the allocator serves then.
+        let spare = SPARE_MATRICES
+            .try_with(|spare| spare.try_borrow_mut().ok()?.pop_if(|matrix| matrix.len() == len))
+            .ok()
+            .flatten();
+        let bounds = match spare {
+            Some(mut matrix) => {
+                matrix.copy_from_slice(&self.bounds);
+                matrix
+            }
+            None => self.bounds.clone(),
+        };
+        Dbm { dim: self.dim, bounds }
+    }
+}
+
+impl Drop for Dbm {
+    fn drop(&mut self) {
+        let matrix = std::mem::take(&mut self.bounds);
+        let _ = SPARE_MATRICES.try_with(|spare| {
+            let Ok(mut spare) = spare.try_borrow_mut() else { return };
+            // Matrices of another dimension would never be taken again.
+            if spare.last().is_some_and(|last| last.len() != matrix.len()) {
+                spare.clear();
+            }
+            if spare.len() < SPARE_LIMIT {
+                spare.push(matrix);
+            }
+        });
+    }
 }
 
 impl Dbm {
@@ -409,8 +455,11 @@ impl Dbm {
         if other.is_empty() {
             return self.clone();
         }
-        let bounds = self.bounds.iter().zip(other.bounds.iter()).map(|(a, b)| *a.max(b)).collect();
-        Dbm { dim: self.dim, bounds }
+        let mut hull = self.clone();
+        for (mine, theirs) in hull.bounds.iter_mut().zip(&other.bounds) {
+            *mine = (*mine).max(*theirs);
+        }
+        hull
     }
 
     /// The zone with clock `i` renamed `image[i]`: entry `(i, j)` moves to `(image[i], image[j])`.
@@ -521,7 +570,7 @@ impl Dbm {
 
     /// [`Dbm::each_piece_of_difference`] for non-empty zones that intersect. Cutting a zone
     /// that `other` misses would split it for nothing.
-    fn each_piece_of_meeting_difference(
+    pub(crate) fn each_piece_of_meeting_difference(
         &self,
         other: &Dbm,
         other_constraints: &[Constraint],

@@ -215,13 +215,11 @@ impl Federation {
             return;
         }
         let constraints = constraints.get_or_init(|| zone.minimal_constraints());
-        let mut pieces = Vec::new();
         for dbm in cut {
-            pieces.clear();
-            dbm.subtract_meeting_into(zone, constraints, &mut pieces);
-            for piece in pieces.drain(..) {
+            dbm.each_piece_of_meeting_difference(zone, constraints, |piece| {
                 add(&mut self.dbms, piece);
-            }
+                true
+            });
         }
     }
 

@@ -447,3 +447,21 @@ fn zones_disjoint_through_a_longer_cycle_do_not_intersect() {
     assert!(!a.intersects(&b));
     assert!(!Federation::from(a).intersects(&Federation::from(b)));
 }
+
+/// Dropped DBMs leave their matrices for later clones: a clone, in a matrix of its own size that
+/// held another zone or after DBMs of other sizes were dropped, is a copy of its own zone.
+#[test]
+fn clones_in_spare_matrices_are_copies() {
+    let zone = |dim: usize, constant: i32| {
+        Dbm::from_constraints(dim, [Constraint::upper(dim - 1, Bound::le(constant))])
+    };
+    for (index, dim) in [3, 4, 5, 4, 4, 2].into_iter().enumerate() {
+        let dropped: Vec<Dbm> = (0..4).map(|k| zone(dim, k)).collect();
+        drop(dropped);
+        let original = zone(4, index as i32 + 1);
+        let copy = original.clone();
+        assert_eq!(copy.dim(), 4);
+        assert_eq!(copy, original);
+        assert_eq!(copy.relation(&zone(4, index as i32 + 1)), Relation::Equal);
+    }
+}
