@@ -795,8 +795,9 @@ impl Game<'_> {
         // So W only grows, `winning` already holds it, and what is new is `winning \ W`, which
         // one subtraction and a merge give for less than a pairwise intersection with `zone \ W`.
         debug_assert!(state.decided.is_subset_of(&winning));
-        let mut new_part = winning.clone();
-        new_part.subtract_unpruned(&decided);
+        // `Pred_t` gives back many DBMs of W as they were (45 % of its DBMs on `ct-3-fast`, 49 %
+        // on `dd-default-input`), which the difference leaves out whole.
+        let mut new_part = winning.difference_unpruned(&decided);
         if new_part.is_empty() {
             return None;
         }

@@ -3,6 +3,8 @@
 use std::cell::OnceCell;
 use std::fmt;
 
+use rustc_hash::FxHashSet;
+
 use crate::dbm::{Constraint, Dbm, Relation};
 use crate::print::FederationDisplay;
 
@@ -248,6 +250,25 @@ impl Federation {
     /// [`Federation::add_unpruned`], the set is the same, but one DBM may lie in another.
     pub fn subtract_unpruned(&mut self, other: &Subtrahend<'_>) {
         self.subtract_each(other, Vec::push);
+    }
+
+    /// `self \ other` for a federation that holds many DBMs of `other` as they are, such as a
+    /// set computed again from `other` and more: those are left out whole (found by hashing)
+    /// instead of being cut to nothing, and only the others are cut. The result has the DBMs
+    /// [`Federation::subtract_unpruned`] gives, in the same order.
+    pub fn difference_unpruned(&self, other: &Subtrahend<'_>) -> Federation {
+        self.check_same_dim(other.federation);
+        // Below this, hashing costs more than the cuts it spares.
+        const HASHED_FROM: usize = 4;
+        let dbms = if other.federation.len() < HASHED_FROM {
+            self.dbms.clone()
+        } else {
+            let shared: FxHashSet<&Dbm> = other.federation.dbms.iter().collect();
+            self.dbms.iter().filter(|dbm| !shared.contains(dbm)).cloned().collect()
+        };
+        let mut difference = Federation { dim: self.dim, dbms };
+        difference.subtract_unpruned(other);
+        difference
     }
 
     fn subtract_each(&mut self, other: &Subtrahend<'_>, add: fn(&mut Vec<Dbm>, Dbm)) {

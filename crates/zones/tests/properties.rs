@@ -282,6 +282,33 @@ proptest! {
     }
 
     #[test]
+    fn difference_leaves_shared_dbms_out((a, b, seed) in two_federations()) {
+        // The halves of `a`'s DBMs (cut along `x1 = k`) are in both federations as they are;
+        // the subtrahend holds the upper halves of `b`'s DBMs too, which cut `b`'s own.
+        let dim = a.dim;
+        let k = (seed % (oracle::MAX_CONSTANT as u64 + 1)) as i32;
+        let (upper, lower) = (Constraint::upper(1, Bound::le(k)), Constraint::lower(1, Bound::le(k)));
+        let part = |dbm: &Dbm, half: Constraint| {
+            let mut piece = dbm.clone();
+            piece.constrain(half).then_some(piece)
+        };
+        let halves: Vec<Dbm> =
+            a.to_federation().iter().flat_map(|dbm| [part(dbm, upper), part(dbm, lower)]).flatten().collect();
+        let fb = b.to_federation();
+        let mut minuend = Federation::from_dbms(dim, halves.clone());
+        for dbm in fb.iter() {
+            minuend.add_unpruned(dbm.clone());
+        }
+        let subtrahend =
+            Federation::from_dbms(dim, halves.into_iter().chain(fb.iter().filter_map(|dbm| part(dbm, upper))));
+        let difference = minuend.difference_unpruned(&Subtrahend::new(&subtrahend));
+        let mut expected = minuend.clone();
+        expected.subtract_unpruned(&Subtrahend::new(&subtrahend));
+        prop_assert_eq!(difference.dbms(), expected.dbms());
+        check_against(&difference, dim, seed, |p| contains(&minuend, p) && !contains(&subtrahend, p))?;
+    }
+
+    #[test]
     fn renaming_moves_every_point((raw, seed) in one_federation(), keys in prop::collection::vec(any::<u32>(), 4)) {
         // The clocks sorted by their key: a permutation of 1..dim.
         let mut clocks: Vec<usize> = (1..raw.dim).collect();
