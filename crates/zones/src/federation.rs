@@ -257,7 +257,6 @@ impl Federation {
     /// instead of being cut to nothing, and only the others are cut. The result has the DBMs
     /// [`Federation::subtract_unpruned`] gives, in the same order.
     pub fn difference_unpruned(&self, other: &Subtrahend<'_>) -> Federation {
-        self.check_same_dim(other.federation);
         // Below this, hashing costs more than the cuts it spares.
         const HASHED_FROM: usize = 4;
         let dbms = if other.federation.len() < HASHED_FROM {
