@@ -135,8 +135,9 @@ pub(crate) fn record_reachability(
     for (movement, into_winning) in takes {
         let part = rest.intersection_unmerged(&into_winning);
         if !part.is_empty() {
-            // No inclusion tests: the extraction's merge reduces the rules.
-            rest.subtract_unpruned(&Subtrahend::new(&part));
+            // No inclusion tests: the extraction's merge reduces the rules. The DBMs of `rest`
+            // that one move's predecessor includes are in `part` as they are.
+            rest = rest.difference_unpruned(&Subtrahend::new(&part));
             rules.push(RawRule { state, zone: part, action: RawAction::Take(movement) });
         }
     }

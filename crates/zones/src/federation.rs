@@ -257,10 +257,11 @@ impl Federation {
     /// instead of being cut to nothing, and only the others are cut. The result has the DBMs
     /// [`Federation::subtract_unpruned`] gives, in the same order.
     pub fn difference_unpruned(&self, other: &Subtrahend<'_>) -> Federation {
-        // Below this, hashing costs more than the cuts it spares.
-        const HASHED_FROM: usize = 4;
+        // Below this, comparing with each costs less than hashing.
+        const HASHED_FROM: usize = 8;
         let dbms = if other.federation.len() < HASHED_FROM {
-            self.dbms.clone()
+            let shared = &other.federation.dbms;
+            self.dbms.iter().filter(|dbm| !shared.contains(dbm)).cloned().collect()
         } else {
             let shared: FxHashSet<&Dbm> = other.federation.dbms.iter().collect();
             self.dbms.iter().filter(|dbm| !shared.contains(dbm)).cloned().collect()

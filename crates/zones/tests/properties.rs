@@ -283,24 +283,35 @@ proptest! {
 
     #[test]
     fn difference_leaves_shared_dbms_out((a, b, seed) in two_federations()) {
-        // The halves of `a`'s DBMs (cut along `x1 = k`) are in both federations as they are;
-        // the subtrahend holds the upper halves of `b`'s DBMs too, which cut `b`'s own.
+        // The slices of `a`'s DBMs along `x1` (`j ≤ x1 ≤ j + 1`, and `x1 ≥ MAX_CONSTANT`) are in
+        // both federations as they are, up to 33 of them, so that the subtraction finds them by
+        // comparing or by hashing; the subtrahend holds the upper halves of `b`'s DBMs (cut
+        // along `x1 = k`) too, which cut `b`'s own.
         let dim = a.dim;
         let k = (seed % (oracle::MAX_CONSTANT as u64 + 1)) as i32;
-        let (upper, lower) = (Constraint::upper(1, Bound::le(k)), Constraint::lower(1, Bound::le(k)));
-        let part = |dbm: &Dbm, half: Constraint| {
+        let piece = |dbm: &Dbm, constraints: &[Constraint]| {
             let mut piece = dbm.clone();
-            piece.constrain(half).then_some(piece)
+            constraints.iter().all(|&c| piece.constrain(c)).then_some(piece)
         };
-        let halves: Vec<Dbm> =
-            a.to_federation().iter().flat_map(|dbm| [part(dbm, upper), part(dbm, lower)]).flatten().collect();
+        let slices: Vec<Dbm> = a
+            .to_federation()
+            .iter()
+            .flat_map(|dbm| {
+                let top = oracle::MAX_CONSTANT as i32;
+                (0..=top).filter_map(move |j| {
+                    let lower = Constraint::lower(1, Bound::le(j));
+                    let upper = Constraint::upper(1, Bound::le(j + 1));
+                    if j == top { piece(dbm, &[lower]) } else { piece(dbm, &[lower, upper]) }
+                })
+            })
+            .collect();
         let fb = b.to_federation();
-        let mut minuend = Federation::from_dbms(dim, halves.clone());
+        let mut minuend = Federation::from_dbms(dim, slices.clone());
         for dbm in fb.iter() {
             minuend.add_unpruned(dbm.clone());
         }
-        let subtrahend =
-            Federation::from_dbms(dim, halves.into_iter().chain(fb.iter().filter_map(|dbm| part(dbm, upper))));
+        let upper_halves = fb.iter().filter_map(|dbm| piece(dbm, &[Constraint::upper(1, Bound::le(k))]));
+        let subtrahend = Federation::from_dbms(dim, slices.into_iter().chain(upper_halves));
         let difference = minuend.difference_unpruned(&Subtrahend::new(&subtrahend));
         let mut expected = minuend.clone();
         expected.subtract_unpruned(&Subtrahend::new(&subtrahend));
