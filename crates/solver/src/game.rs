@@ -844,8 +844,7 @@ impl Game<'_> {
         // was undecided, and what is new is the rest of the undecided part.
         debug_assert!(!controller_wins.intersects(&state.decided));
         let wins = Subtrahend::new(&controller_wins);
-        let mut new_part = state.undecided.clone();
-        new_part.subtract_unpruned(&wins);
+        let mut new_part = state.undecided.difference_unpruned(&wins);
         if new_part.is_empty() {
             return None;
         }
