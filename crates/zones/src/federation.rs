@@ -253,9 +253,10 @@ impl Federation {
     }
 
     /// `self \ other` for a federation that holds many DBMs of `other` as they are, such as a
-    /// set computed again from `other` and more: those are left out whole (found by hashing)
-    /// instead of being cut to nothing, and only the others are cut. The result has the DBMs
-    /// [`Federation::subtract_unpruned`] gives, in the same order.
+    /// set computed again from `other` and more: those are left out whole (found by comparing,
+    /// or by hashing when `other` is larger) instead of being cut to nothing, and only the
+    /// others are cut. The result has the DBMs [`Federation::subtract_unpruned`] gives, in the
+    /// same order.
     pub fn difference_unpruned(&self, other: &Subtrahend<'_>) -> Federation {
         // Below this, comparing with each costs less than hashing.
         const HASHED_FROM: usize = 8;
